@@ -1,0 +1,5 @@
+add_library(svs_datalink src/state_store.cpp)
+add_library(svs::datalink ALIAS svs_datalink)
+target_include_directories(svs_datalink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
+find_package(Threads REQUIRED)
+target_link_libraries(svs_datalink PUBLIC svs::core Threads::Threads PRIVATE svs_warnings)

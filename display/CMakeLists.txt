@@ -1,0 +1,26 @@
+add_library(svs_display
+  src/platform/egl_common.cpp
+  src/platform/headless_platform.cpp
+  src/platform/x11_platform.cpp
+  src/gl/gl_objects.cpp
+  src/shader_source.cpp
+  src/camera.cpp
+  src/frame_clock.cpp
+  src/capture.cpp
+  src/config.cpp
+  src/renderer.cpp
+  src/passes/sky_pass.cpp
+  src/passes/terrain_pass.cpp
+  src/passes/overlay_pass.cpp)
+add_library(svs::display ALIAS svs_display)
+target_include_directories(svs_display PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
+target_link_libraries(svs_display
+  PUBLIC svs::core svs::terrain svs::symbology glm::glm
+  PRIVATE svs_warnings svs::shaders PkgConfig::EGL PkgConfig::GLES PkgConfig::X11
+          svs_openimageio tomlplusplus::tomlplusplus)
+
+# The program: app/ is its command layer, built on the library.
+add_executable(svs src/app/main.cpp src/app/commands.cpp src/app/scene.cpp)
+target_include_directories(svs PRIVATE src)
+target_link_libraries(svs PRIVATE svs::display svs::datalink svs::sim svs_warnings
+  CLI11::CLI11 spdlog::spdlog)

@@ -1,0 +1,80 @@
+// svs/display/config.h — the one human-readable configuration file (TOML).
+//
+// Every option of the svs program lives here; CLI flags override the file.
+// Loading validates: an unknown key or a bad value is an Error naming the key
+// and the expected form. docs/config.md is the reference.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "svs/core/result.h"
+#include "svs/display/camera.h"
+
+namespace svs::display {
+
+struct TerrainConfig {
+  std::string dem;              // DEM file (.hgt / .tif); empty = built-in procedural terrain
+  std::string geoid;            // GeographicLib .pgm geoid; empty = heights taken as ellipsoidal
+  double radius_m = 40000.0;    // half side of the meshed window around the camera
+  std::int64_t max_triangles = 200000;  // mesh budget (see README: llvmpipe at 30 Hz)
+  std::int64_t procedural_seed = 7;
+};
+
+struct ViewConfig {
+  std::int64_t width_px = 1024;
+  std::int64_t height_px = 768;
+  double horizontal_fov_deg = 65.0;
+};
+
+struct SunConfig {
+  double azimuth_deg = 315.0;    // from north, clockwise (north-west: the cartographic light)
+  double elevation_deg = 35.0;
+  double ambient = 0.28;
+};
+
+struct RunConfig {
+  double rate_hz = 30.0;
+  std::int64_t frames = 150;
+  bool window = false;
+  std::string output_dir = "svs-out";   // captured frames + timing JSON
+  std::int64_t capture_every = 50;      // write every Nth frame as PNG; 0 = none
+  std::string timing_json = "timing.json";  // inside output_dir
+  bool scripted_flight = true;  // fly the built-in scripted path from the camera pose
+};
+
+struct Config {
+  TerrainConfig terrain;
+  ViewConfig view;
+  SunConfig sun;
+  AircraftPose camera{46.42, 7.87, 9500.0, 60.0, -4.0, 0.0};
+  RunConfig run;
+  std::string render_output = "svs-render.png";  // `svs render` output image
+};
+
+// One option: where it lives in TOML and on the command line, and how to parse it.
+struct ConfigField {
+  std::string section;      // TOML table
+  std::string key;          // TOML key
+  std::string flag;         // CLI flag without dashes ("" = file only)
+  std::string expected;     // "a number in [-90, 90]"
+  std::string help;
+  // Parses text into the field of cfg; false + message on a bad value.
+  std::function<bool(Config& cfg, const std::string& text, std::string& why)> set;
+  std::function<std::string(const Config& cfg)> get;  // TOML literal
+};
+
+const std::vector<ConfigField>& config_fields();
+
+// Reads and validates a TOML file over the defaults already in cfg.
+Status load_config_file(const std::string& path, Config& cfg);
+// Same from text (name used in messages).
+Status load_config_text(const std::string& text, const std::string& name, Config& cfg);
+// Sets one field by "section.key" or CLI flag name from text.
+Status set_config_value(Config& cfg, const std::string& name, const std::string& text);
+// Serialises every field (round-trips through load_config_text).
+std::string config_to_toml(const Config& cfg);
+
+}  // namespace svs::display

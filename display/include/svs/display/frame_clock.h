@@ -1,0 +1,76 @@
+// svs/display/frame_clock.h — the fixed-rate frame clock and its record.
+//
+// Frame k is due to start at t0 + k*period and must finish rendering (after
+// glFinish) before its deadline t0 + (k+1)*period. A frame that runs over
+// misses its deadline; the clock then skips to the next whole period instead
+// of drifting, so the display keeps its fixed rate and every miss is recorded.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "svs/core/clock.h"
+#include "svs/core/result.h"
+
+namespace svs::display {
+
+struct FrameRecord {
+  std::uint64_t index = 0;
+  double start_s = 0.0;       // since the clock started
+  double render_end_s = 0.0;  // after glFinish
+  double frame_ms = 0.0;      // render_end - start
+  bool deadline_met = true;
+};
+
+struct FrameSummary {
+  double rate_hz = 0.0;
+  std::uint64_t frames = 0;
+  std::uint64_t missed = 0;      // deadlines missed
+  std::uint64_t skipped_slots = 0;  // periods with no frame started because of overruns
+  double p50_ms = 0.0, p99_ms = 0.0, max_ms = 0.0, mean_ms = 0.0;
+  double wall_s = 0.0;
+};
+
+class FrameClock {
+ public:
+  explicit FrameClock(double rate_hz);
+
+  double period_s() const { return period_s_; }
+  double rate_hz() const { return rate_hz_; }
+
+  // Waits until the next frame's start time (not before the previous frame
+  // ended) and returns it.
+  TimePoint begin_frame();
+  // Marks the current frame's render end (call after glFinish).
+  const FrameRecord& end_frame();
+
+  const std::vector<FrameRecord>& records() const { return records_; }
+  FrameSummary summary() const;
+
+ private:
+  double rate_hz_;
+  double period_s_;
+  TimePoint t0_{};
+  bool started_ = false;
+  std::uint64_t next_slot_ = 0;
+  std::uint64_t skipped_slots_ = 0;
+  TimePoint current_start_{};
+  std::uint64_t current_slot_ = 0;
+  std::vector<FrameRecord> records_;
+};
+
+// Percentile with linear interpolation (p in [0,100]); 0 for an empty set.
+double percentile(std::vector<double> values, double p);
+
+FrameSummary summarize(const std::vector<FrameRecord>& records, double rate_hz,
+                       std::uint64_t skipped_slots);
+
+// "frames 300 | p50 12.3 ms | p99 20.1 ms | max 25.0 ms | missed 0 of 300 @ 30 Hz"
+std::string format_summary(const FrameSummary& summary);
+
+// Writes the summary and every frame record as JSON.
+Status write_timing_json(const std::string& path, const FrameSummary& summary,
+                         const std::vector<FrameRecord>& records, const std::string& context_json);
+
+}  // namespace svs::display

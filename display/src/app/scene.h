@@ -1,0 +1,30 @@
+// The svs program's scene: terrain source, geoid and mesh around the camera.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "svs/display/config.h"
+#include "svs/terrain/dem.h"
+#include "svs/terrain/geodesy.h"
+#include "svs/terrain/grid_mesh.h"
+
+namespace svs::app {
+
+struct Scene {
+  terrain::DemGrid dem;
+  std::optional<terrain::GeoidModel> geoid;
+  std::unique_ptr<terrain::LocalFrame> frame;  // scene origin: camera start, height 0
+  terrain::GridMesh mesh;
+  double mesh_build_ms = 0.0;
+  double dem_load_ms = 0.0;
+};
+
+// Loads the DEM (or makes the procedural terrain), the geoid when configured,
+// and meshes the window around the camera. Errors name the file.
+Result<Scene> load_scene(const display::Config& cfg);
+
+// Re-meshes around a new centre (same frame, DEM and geoid).
+Status remesh(Scene& scene, const display::Config& cfg, double lat_deg, double lon_deg);
+
+}  // namespace svs::app

@@ -1,0 +1,126 @@
+#include "svs/display/frame_clock.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+namespace svs::display {
+
+FrameClock::FrameClock(double rate_hz) : rate_hz_(rate_hz), period_s_(1.0 / rate_hz) {}
+
+TimePoint FrameClock::begin_frame() {
+  const TimePoint now = Clock::now();
+  if (!started_) {
+    started_ = true;
+    t0_ = now;
+    next_slot_ = 0;
+  }
+  // The first slot whose start is not in the past: overruns skip slots.
+  const double since_t0 = seconds_between(t0_, now);
+  const auto earliest_slot = static_cast<std::uint64_t>(std::max(0.0, std::ceil(since_t0 / period_s_ - 1e-9)));
+  if (earliest_slot > next_slot_) {
+    skipped_slots_ += earliest_slot - next_slot_;
+    next_slot_ = earliest_slot;
+  }
+  const TimePoint start =
+      t0_ + std::chrono::duration_cast<Clock::duration>(Duration(static_cast<double>(next_slot_) * period_s_));
+  std::this_thread::sleep_until(start);
+  current_start_ = start;
+  current_slot_ = next_slot_;
+  ++next_slot_;
+  return start;
+}
+
+const FrameRecord& FrameClock::end_frame() {
+  const TimePoint end = Clock::now();
+  FrameRecord r;
+  r.index = records_.size();
+  r.start_s = seconds_between(t0_, current_start_);
+  r.render_end_s = seconds_between(t0_, end);
+  r.frame_ms = (r.render_end_s - r.start_s) * 1000.0;
+  const double deadline_s = static_cast<double>(current_slot_ + 1) * period_s_;
+  r.deadline_met = r.render_end_s <= deadline_s;
+  records_.push_back(r);
+  return records_.back();
+}
+
+FrameSummary FrameClock::summary() const { return summarize(records_, rate_hz_, skipped_slots_); }
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double rank = std::clamp(p, 0.0, 100.0) / 100.0 * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  const double t = rank - static_cast<double>(lo);
+  return values[lo] * (1.0 - t) + values[hi] * t;
+}
+
+FrameSummary summarize(const std::vector<FrameRecord>& records, double rate_hz,
+                       std::uint64_t skipped_slots) {
+  FrameSummary s;
+  s.rate_hz = rate_hz;
+  s.frames = records.size();
+  s.skipped_slots = skipped_slots;
+  std::vector<double> ms;
+  ms.reserve(records.size());
+  double sum = 0.0;
+  for (const auto& r : records) {
+    ms.push_back(r.frame_ms);
+    sum += r.frame_ms;
+    if (!r.deadline_met) ++s.missed;
+  }
+  if (!records.empty()) {
+    s.p50_ms = percentile(ms, 50.0);
+    s.p99_ms = percentile(ms, 99.0);
+    s.max_ms = *std::max_element(ms.begin(), ms.end());
+    s.mean_ms = sum / static_cast<double>(records.size());
+    s.wall_s = records.back().render_end_s;
+  }
+  return s;
+}
+
+std::string format_summary(const FrameSummary& s) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "frames %llu | p50 %.2f ms | p99 %.2f ms | max %.2f ms | mean %.2f ms | missed %llu of %llu "
+                "@ %.0f Hz (period %.2f ms) | wall %.2f s",
+                static_cast<unsigned long long>(s.frames), s.p50_ms, s.p99_ms, s.max_ms, s.mean_ms,
+                static_cast<unsigned long long>(s.missed), static_cast<unsigned long long>(s.frames),
+                s.rate_hz, 1000.0 / s.rate_hz, s.wall_s);
+  return line;
+}
+
+Status write_timing_json(const std::string& path, const FrameSummary& s,
+                         const std::vector<FrameRecord>& records, const std::string& context_json) {
+  std::ofstream out(path);
+  if (!out) return make_error(ErrorCode::kIo, "cannot write timing JSON: " + path);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "{\n  \"rate_hz\": %.3f,\n  \"period_ms\": %.4f,\n  \"frames\": %llu,\n  \"missed\": %llu,\n"
+                "  \"skipped_slots\": %llu,\n  \"p50_ms\": %.4f,\n  \"p99_ms\": %.4f,\n  \"max_ms\": %.4f,\n"
+                "  \"mean_ms\": %.4f,\n  \"wall_s\": %.4f,\n",
+                s.rate_hz, 1000.0 / s.rate_hz, static_cast<unsigned long long>(s.frames),
+                static_cast<unsigned long long>(s.missed),
+                static_cast<unsigned long long>(s.skipped_slots), s.p50_ms, s.p99_ms, s.max_ms,
+                s.mean_ms, s.wall_s);
+  out << buf;
+  out << "  \"context\": " << (context_json.empty() ? "{}" : context_json) << ",\n";
+  out << "  \"records\": [\n";
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const auto& r = records[i];
+    std::snprintf(buf, sizeof buf,
+                  "    {\"index\": %llu, \"start_s\": %.6f, \"render_end_s\": %.6f, \"frame_ms\": %.4f, "
+                  "\"deadline_met\": %s}%s\n",
+                  static_cast<unsigned long long>(r.index), r.start_s, r.render_end_s, r.frame_ms,
+                  r.deadline_met ? "true" : "false", i + 1 < records.size() ? "," : "");
+    out << buf;
+  }
+  out << "  ]\n}\n";
+  if (!out) return make_error(ErrorCode::kIo, "short write of timing JSON: " + path);
+  return {};
+}
+
+}  // namespace svs::display

@@ -1,0 +1,85 @@
+#include "gl/gl_objects.h"
+
+#include <cstdio>
+#include <vector>
+
+#include "svs/display/shader_source.h"
+
+namespace svs::display::gl {
+
+Buffer make_buffer() { GLuint n = 0; glGenBuffers(1, &n); return Buffer(n); }
+VertexArray make_vertex_array() { GLuint n = 0; glGenVertexArrays(1, &n); return VertexArray(n); }
+Framebuffer make_framebuffer() { GLuint n = 0; glGenFramebuffers(1, &n); return Framebuffer(n); }
+Renderbuffer make_renderbuffer() { GLuint n = 0; glGenRenderbuffers(1, &n); return Renderbuffer(n); }
+
+namespace {
+
+std::string shader_log(GLuint shader) {
+  GLint length = 0;
+  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  std::vector<char> log(static_cast<std::size_t>(length > 1 ? length : 1), '\0');
+  glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+  return log.data();
+}
+
+Result<GLuint> compile(GLenum stage, const std::string& name, const ShaderLookup& lookup) {
+  auto assembled = assemble_shader(name, lookup);
+  if (!assembled) return assembled.error();
+  const GLuint shader = glCreateShader(stage);
+  const char* text = assembled->text.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    std::string log = map_shader_log(shader_log(shader), *assembled);
+    glDeleteShader(shader);
+    while (!log.empty() && (log.back() == '\n' || log.back() == '\0')) log.pop_back();
+    return make_error(ErrorCode::kFormat, "shader compile failed: " + log);
+  }
+  return shader;
+}
+
+}  // namespace
+
+Result<Program> build_program(const std::string& vertex, const std::string& fragment,
+                              const ShaderLookup& lookup) {
+  auto vs = compile(GL_VERTEX_SHADER, vertex, lookup);
+  if (!vs) return vs.error();
+  auto fs = compile(GL_FRAGMENT_SHADER, fragment, lookup);
+  if (!fs) {
+    glDeleteShader(*vs);
+    return fs.error();
+  }
+  Program program(glCreateProgram());
+  glAttachShader(program.get(), *vs);
+  glAttachShader(program.get(), *fs);
+  glLinkProgram(program.get());
+  glDeleteShader(*vs);
+  glDeleteShader(*fs);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    GLint length = 0;
+    glGetProgramiv(program.get(), GL_INFO_LOG_LENGTH, &length);
+    std::vector<char> log(static_cast<std::size_t>(length > 1 ? length : 1), '\0');
+    glGetProgramInfoLog(program.get(), static_cast<GLsizei>(log.size()), nullptr, log.data());
+    return make_error(ErrorCode::kFormat,
+                      "shader link failed (shaders/" + vertex + " + shaders/" + fragment + "): " + log.data());
+  }
+  return program;
+}
+
+GLint uniform(const Program& program, const char* name) {
+  return glGetUniformLocation(program.get(), name);
+}
+
+Status check(const char* what) {
+  const GLenum err = glGetError();
+  if (err == GL_NO_ERROR) return {};
+  char code[16];
+  std::snprintf(code, sizeof code, "0x%04x", err);
+  return make_error(ErrorCode::kPlatform, std::string("GL error in ") + what + ": " + code);
+}
+
+}  // namespace svs::display::gl

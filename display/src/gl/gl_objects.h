@@ -1,0 +1,70 @@
+// RAII owners for GL objects, and the compiled program type. Private to display/.
+#pragma once
+
+#include <GLES3/gl32.h>
+
+#include <string>
+#include <utility>
+
+#include "svs/core/result.h"
+#include "svs/display/shader_source.h"
+
+namespace svs::display::gl {
+
+// Move-only handle; Deleter is a function deleting one name.
+template <void (*Delete)(GLuint)>
+class Handle {
+ public:
+  Handle() = default;
+  explicit Handle(GLuint name) : name_(name) {}
+  ~Handle() { reset(); }
+  Handle(Handle&& other) noexcept : name_(std::exchange(other.name_, 0)) {}
+  Handle& operator=(Handle&& other) noexcept {
+    if (this != &other) {
+      reset();
+      name_ = std::exchange(other.name_, 0);
+    }
+    return *this;
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  GLuint get() const { return name_; }
+  void reset() {
+    if (name_ != 0) Delete(name_);
+    name_ = 0;
+  }
+
+ private:
+  GLuint name_ = 0;
+};
+
+inline void delete_buffer(GLuint n) { glDeleteBuffers(1, &n); }
+inline void delete_vertex_array(GLuint n) { glDeleteVertexArrays(1, &n); }
+inline void delete_texture(GLuint n) { glDeleteTextures(1, &n); }
+inline void delete_framebuffer(GLuint n) { glDeleteFramebuffers(1, &n); }
+inline void delete_renderbuffer(GLuint n) { glDeleteRenderbuffers(1, &n); }
+inline void delete_program(GLuint n) { glDeleteProgram(n); }
+
+using Buffer = Handle<delete_buffer>;
+using VertexArray = Handle<delete_vertex_array>;
+using Texture = Handle<delete_texture>;
+using Framebuffer = Handle<delete_framebuffer>;
+using Renderbuffer = Handle<delete_renderbuffer>;
+using Program = Handle<delete_program>;
+
+Buffer make_buffer();
+VertexArray make_vertex_array();
+Framebuffer make_framebuffer();
+Renderbuffer make_renderbuffer();
+
+// Compiles and links shaders/<vertex> + shaders/<fragment>. A failure names
+// the file and line: "shaders/terrain.frag:12(3): error: ...".
+Result<Program> build_program(const std::string& vertex, const std::string& fragment,
+                              const ShaderLookup& lookup = embedded_shader_lookup());
+
+GLint uniform(const Program& program, const char* name);
+
+// Error naming `what` if glGetError reports anything.
+Status check(const char* what);
+
+}  // namespace svs::display::gl

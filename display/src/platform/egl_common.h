@@ -1,0 +1,33 @@
+// Shared EGL steps of every platform: choose a config, create a GLES 3.2
+// context, name errors.
+#pragma once
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+
+#include <string>
+
+#include "svs/core/result.h"
+
+namespace svs::display::egl {
+
+const char* error_name(EGLint error);
+
+// "what failed: EGL_ERROR_NAME"
+Error failure(const std::string& what);
+
+struct ContextSetup {
+  EGLConfig config = nullptr;
+  EGLContext context = EGL_NO_CONTEXT;
+};
+
+// Binds GLES, chooses a config (window-capable when want_window) and creates a
+// GLES 3.2 context. Errors say "no GLES 3.2 context: ..." in one line.
+Result<ContextSetup> create_gles32_context(EGLDisplay display, bool want_window);
+
+// Fails when the current context reports less than OpenGL ES 3.2.
+Status check_gles32_current();
+
+bool has_extension(const char* extension_list, const char* name);
+
+}  // namespace svs::display::egl

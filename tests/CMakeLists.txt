@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+get_filename_component(SVS_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+add_library(svs_test_common INTERFACE)
+target_include_directories(svs_test_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_compile_definitions(svs_test_common INTERFACE
+  SVS_SHARED_DATA_DIR="${SVS_SHARED_DATA_DIR}"
+  SVS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(svs_test_common INTERFACE GTest::gtest GTest::gtest_main svs_warnings)
+
+# svs_add_test(name SOURCES ... LIBS ...) — one gtest binary, tests discovered by ctest.
+function(svs_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE svs_test_common ${T_LIBS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+add_subdirectory(terrain)
+add_subdirectory(datalink)
+add_subdirectory(symbology)
+add_subdirectory(sim)
+add_subdirectory(display)

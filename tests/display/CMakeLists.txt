@@ -1,0 +1,29 @@
+# Pure logic: no GL context needed.
+svs_add_test(test_display SOURCES test_config.cpp test_frame_clock.cpp test_camera.cpp test_shader_source.cpp
+  LIBS svs::display svs::shaders LABELS display)
+
+# Real GL through headless EGL (Mesa llvmpipe) and an X11 window (Xvfb).
+svs_add_test(test_display_gl SOURCES test_gl_shaders.cpp test_golden_kauai.cpp test_x11_window.cpp
+  LIBS svs::display svs::terrain svs::symbology svs_openimageio PkgConfig::X11 PkgConfig::GLES LABELS "display;gl")
+target_include_directories(test_display_gl PRIVATE ${CMAKE_SOURCE_DIR}/display/src)
+
+# The svs program end to end.
+set(svs_cli_dir ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${svs_cli_dir})
+add_test(NAME Svs.DemoRunsWithoutArgumentsOrData COMMAND svs WORKING_DIRECTORY ${svs_cli_dir})
+set_tests_properties(Svs.DemoRunsWithoutArgumentsOrData PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "frames 150 \\| p50 [0-9.]+ ms \\| p99 [0-9.]+ ms")
+add_test(NAME Svs.RunWritesTimingJsonAndFrames
+  COMMAND ${CMAKE_COMMAND} -DSVS=$<TARGET_FILE:svs> -DOUT=${svs_cli_dir}/run
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
+set_tests_properties(Svs.RunWritesTimingJsonAndFrames PROPERTIES LABELS cli)
+add_test(NAME Svs.RejectsUnknownConfigKey
+  COMMAND svs render --config ${CMAKE_CURRENT_SOURCE_DIR}/data/unknown_key.toml -o ${svs_cli_dir}/x.png)
+set_tests_properties(Svs.RejectsUnknownConfigKey PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "unknown key 'camera.altitude'")
+add_test(NAME Svs.RejectsBadFlagValue COMMAND svs render --lat 123 -o ${svs_cli_dir}/x.png)
+set_tests_properties(Svs.RejectsBadFlagValue PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "--lat: expected a number in \\[-90.0, 90.0\\], got '123'")
+add_test(NAME Svs.RejectsMissingDem COMMAND svs render --dem /nonexistent/N00E000.hgt -o ${svs_cli_dir}/x.png)
+set_tests_properties(Svs.RejectsMissingDem PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "svs: error: .*/nonexistent/N00E000.hgt")

@@ -1,0 +1,63 @@
+// A Kauai scene for GL tests: the real SRTM tile, meshed around the camera,
+// drawn by the real renderer on whatever Platform the test opened.
+#pragma once
+
+#include <memory>
+
+#include "svs/display/camera.h"
+#include "svs/display/renderer.h"
+#include "svs/symbology/attitude.h"
+#include "svs/terrain/dem_readers.h"
+#include "svs/terrain/grid_mesh.h"
+#include "test_data.h"
+
+namespace svs::test {
+
+// The view of the README and the issue: 22.10N 159.60W, 6000 ft, heading 90, pitch -5.
+inline display::AircraftPose kauai_pose() { return {22.10, -159.60, 6000.0, 90.0, -5.0, 0.0}; }
+
+struct KauaiScene {
+  terrain::DemGrid dem;
+  std::unique_ptr<terrain::LocalFrame> frame;
+  terrain::GridMesh mesh;
+};
+
+inline Result<KauaiScene> load_kauai(std::size_t max_triangles = 200000) {
+  auto dem = terrain::read_hgt(shared_file("dem/N22W160.hgt"));
+  if (!dem) return dem.error();
+  KauaiScene scene;
+  scene.dem = std::move(*dem);
+  const auto pose = kauai_pose();
+  scene.frame = std::make_unique<terrain::LocalFrame>(terrain::Geodetic{pose.lat_deg, pose.lon_deg, 0.0});
+  terrain::GridMeshOptions options;
+  options.center_lat_deg = pose.lat_deg;
+  options.center_lon_deg = pose.lon_deg;
+  options.radius_m = 40000.0;
+  options.max_triangles = max_triangles;
+  auto mesh = terrain::build_grid_mesh(scene.dem, *scene.frame, options);
+  if (!mesh) return mesh.error();
+  scene.mesh = std::move(*mesh);
+  return scene;
+}
+
+// Renders one frame of the scene at a pose; leaves it in the renderer.
+inline Result<display::Image> render_kauai(display::Renderer& renderer, const KauaiScene& scene,
+                                           const display::AircraftPose& pose) {
+  if (Status s = renderer.set_terrain(scene.mesh); !s) return s.error();
+  display::Camera camera(*scene.frame, nullptr);
+  camera.set_viewport(renderer.width_px(), renderer.height_px());
+  camera.set_pose(pose);
+  symbology::AttitudeView view;
+  view.pitch_deg = pose.pitch_deg;
+  view.roll_deg = pose.roll_deg;
+  view.pixels_per_radian = camera.pixels_per_radian();
+  view.width_px = renderer.width_px();
+  view.height_px = renderer.height_px();
+  const symbology::Overlay overlay = symbology::make_attitude_overlay(view);
+  auto stats = renderer.render(camera, &overlay);
+  if (!stats) return stats.error();
+  renderer.finish();
+  return renderer.read_frame();
+}
+
+}  // namespace svs::test

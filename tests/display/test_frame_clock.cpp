@@ -1,0 +1,86 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "svs/display/frame_clock.h"
+
+using namespace svs::display;
+
+TEST(FrameClock, PercentileInterpolatesBetweenRanks) {
+  EXPECT_DOUBLE_EQ(percentile({}, 50.0), 0.0);
+  EXPECT_DOUBLE_EQ(percentile({5.0}, 99.0), 5.0);
+  EXPECT_DOUBLE_EQ(percentile({4.0, 1.0, 3.0, 2.0}, 50.0), 2.5);
+  EXPECT_DOUBLE_EQ(percentile({1.0, 2.0, 3.0, 4.0, 5.0}, 100.0), 5.0);
+  EXPECT_DOUBLE_EQ(percentile({1.0, 2.0, 3.0, 4.0, 5.0}, 0.0), 1.0);
+}
+
+TEST(FrameClock, SummaryCountsMissedDeadlines) {
+  std::vector<FrameRecord> records(4);
+  const double ms[] = {10.0, 40.0, 12.0, 20.0};
+  for (int i = 0; i < 4; ++i) {
+    records[i].index = static_cast<std::uint64_t>(i);
+    records[i].frame_ms = ms[i];
+    records[i].deadline_met = ms[i] <= 33.3;
+    records[i].render_end_s = i * 0.0333 + ms[i] / 1000.0;
+  }
+  const FrameSummary s = summarize(records, 30.0, 1);
+  EXPECT_EQ(s.frames, 4u);
+  EXPECT_EQ(s.missed, 1u);
+  EXPECT_EQ(s.skipped_slots, 1u);
+  EXPECT_DOUBLE_EQ(s.max_ms, 40.0);
+  EXPECT_DOUBLE_EQ(s.p50_ms, 16.0);
+  EXPECT_NE(format_summary(s).find("missed 1 of 4"), std::string::npos);
+}
+
+TEST(FrameClock, StartsFramesOnFixedPeriodBoundaries) {
+  FrameClock clock(200.0);  // 5 ms period keeps the test short
+  for (int i = 0; i < 5; ++i) {
+    clock.begin_frame();
+    clock.end_frame();
+  }
+  const auto& r = clock.records();
+  ASSERT_EQ(r.size(), 5u);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(r[i].start_s, i * 0.005, 1e-9) << "frame " << i;  // scheduled, not drifting
+  }
+}
+
+TEST(FrameClock, OverrunMissesDeadlineAndSkipsToNextSlot) {
+  FrameClock clock(100.0);  // 10 ms
+  clock.begin_frame();
+  std::this_thread::sleep_for(std::chrono::milliseconds(25));  // overruns 2.5 periods
+  const FrameRecord first = clock.end_frame();
+  EXPECT_FALSE(first.deadline_met);
+  clock.begin_frame();
+  const FrameRecord second = clock.end_frame();
+  EXPECT_GE(second.start_s, 0.025);  // never starts in the past
+  EXPECT_NEAR(std::remainder(second.start_s, 0.010), 0.0, 1e-6);  // on a period boundary
+  const FrameSummary s = clock.summary();
+  EXPECT_EQ(s.missed, 1u + (second.deadline_met ? 0u : 1u));
+  EXPECT_GE(s.skipped_slots, 1u);
+}
+
+TEST(FrameClock, WritesTimingJsonWithSummaryAndRecords) {
+  FrameClock clock(500.0);
+  for (int i = 0; i < 3; ++i) {
+    clock.begin_frame();
+    clock.end_frame();
+  }
+  const auto path = std::filesystem::temp_directory_path() / "svs_timing_test.json";
+  ASSERT_TRUE(write_timing_json(path.string(), clock.summary(), clock.records(), R"({"k": 1})").ok());
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string json = ss.str();
+  EXPECT_NE(json.find("\"frames\": 3"), std::string::npos);
+  EXPECT_NE(json.find("\"p99_ms\""), std::string::npos);
+  EXPECT_NE(json.find("\"deadline_met\""), std::string::npos);
+  EXPECT_NE(json.find("\"context\": {\"k\": 1}"), std::string::npos);
+  std::filesystem::remove(path);
+  EXPECT_FALSE(write_timing_json("/nonexistent/dir/t.json", clock.summary(), clock.records(), "").ok());
+}

@@ -1,0 +1,12 @@
+svs_add_test(test_terrain
+  SOURCES
+    test_geodesy.cpp
+    test_hgt_reader.cpp
+    test_geotiff_reader.cpp
+    test_malformed_files.cpp
+    test_void_fill.cpp
+    test_procedural.cpp
+    test_grid_mesh.cpp
+    test_reader_fuzz.cpp
+  LIBS svs::terrain
+  LABELS terrain)
