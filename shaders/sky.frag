@@ -12,6 +12,8 @@ void main() {
   vec3 ray = normalize(far_point.xyz / far_point.w);
   float elevation = clamp(ray.z, -1.0, 1.0);
   float t = pow(clamp(elevation, 0.0, 1.0), 0.45);
-  vec3 below = u_haze_colour * 0.85;
+  // Below the horizon (beyond the meshed terrain) stay at the haze colour the
+  // terrain fades into, darkening slowly towards the nadir, so no band shows.
+  vec3 below = mix(u_haze_colour, u_haze_colour * 0.75, clamp(-elevation * 3.0, 0.0, 1.0));
   o_colour = vec4(elevation >= 0.0 ? mix(u_haze_colour, u_zenith_colour, t) : below, 1.0);
 }

@@ -239,14 +239,17 @@ DemGrid make_procedural_terrain(const ProceduralParams& params) {
                                      valley_floor_half_width_km + valley_wall_km, across_km);
       h = floor_m + (h - floor_m) * wall;
 
-      // Lake: an ellipse along the valley; the surface is exactly 0 m and the
+      // Lake: an ellipse along the valley with its surface at 0 m. The bed is
+      // a bowl below 0 m (deepest kLakeDepth_m) so the 0 m shoreline crosses
+      // mesh triangles smoothly instead of following the grid in steps; the
       // shore rises smoothly out of it.
+      constexpr double kLakeDepth_m = 60.0;
       const double lx = (x_km - lake_x_km) / lake_half_length_km;
       const double ly = (y_km - lake_y_km) / lake_half_width_km;
       const double q = std::sqrt(lx * lx + ly * ly);
-      h = q <= 1.0 ? 0.0 : h * smoothstep(1.0, 1.6, q);
+      h = q <= 1.0 ? -kLakeDepth_m * (1.0 - q * q) : h * smoothstep(1.0, 1.6, q);
 
-      grid.heights_m[i] = static_cast<float>(std::max(h, 0.0));
+      grid.heights_m[i] = static_cast<float>(h);
     }
   }
   return grid;

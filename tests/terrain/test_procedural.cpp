@@ -42,8 +42,8 @@ TEST(ProceduralTerrain, DefaultGridHasAlpineReliefAndALakeAtSeaLevel) {
 
   EXPECT_GT(g.highest().height_m, 2000.0f);
   EXPECT_LE(g.highest().height_m, static_cast<float>(p.max_height_m));
-  EXPECT_GE(g.lowest().height_m, 0.0f);
-  const auto water = std::count(g.heights_m.begin(), g.heights_m.end(), 0.0f);
+  EXPECT_GE(g.lowest().height_m, -60.0f);  // the lake bed, no deeper
+  const auto water = std::count_if(g.heights_m.begin(), g.heights_m.end(), [](float h) { return h <= 0.0f; });
   EXPECT_GT(water, 200);                                        // a lake, not a puddle
   EXPECT_LT(water, static_cast<long>(g.heights_m.size() / 10));  // and not a sea
 
@@ -71,8 +71,8 @@ TEST(ProceduralTerrain, OtherSeedsAlsoHaveWaterAndRelief) {
     p.samples = 257;
     const DemGrid g = make_procedural_terrain(p);
     EXPECT_GT(g.highest().height_m, 2000.0f) << seed;
-    EXPECT_GT(std::count(g.heights_m.begin(), g.heights_m.end(), 0.0f), 20) << seed;
-    EXPECT_GE(g.lowest().height_m, 0.0f) << seed;
+    EXPECT_GT(std::count_if(g.heights_m.begin(), g.heights_m.end(), [](float h) { return h <= 0.0f; }), 20) << seed;
+    EXPECT_GE(g.lowest().height_m, -60.0f) << seed;
   }
 }
 

@@ -2,6 +2,9 @@
 
 #include <GLES3/gl32.h>
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <cstdio>
 #include <cstring>
 
@@ -65,6 +68,20 @@ bool has_extension(const char* extension_list, const char* name) {
     if (starts && ends) return true;
   }
   return false;
+}
+
+void keep_drivers_loaded_for_sanitizers() {
+#if defined(__SANITIZE_ADDRESS__)
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void*) {
+        if (info->dlpi_name != nullptr && info->dlpi_name[0] != '\0') {
+          // NOLOAD: only touches what is loaded; NODELETE: a later dlclose keeps it.
+          dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+        }
+        return 0;
+      },
+      nullptr);
+#endif
 }
 
 Result<ContextSetup> create_gles32_context(EGLDisplay display, bool want_window) {

@@ -30,4 +30,10 @@ Status check_gles32_current();
 
 bool has_extension(const char* extension_list, const char* name);
 
+// Sanitizer builds only (no-op otherwise): marks every shared object loaded so
+// far as RTLD_NODELETE. eglTerminate makes Mesa dlclose its driver; leak
+// reports from an unloaded driver cannot be symbolised and so cannot be
+// matched by tests/lsan.supp. Call after eglInitialize has loaded the driver.
+void keep_drivers_loaded_for_sanitizers();
+
 }  // namespace svs::display::egl

@@ -87,6 +87,7 @@ Result<std::unique_ptr<Platform>> create_headless_platform() {
       tried += "; " + egl::failure(std::string(to_string(candidate.kind)) + " eglInitialize").message;
       continue;
     }
+    egl::keep_drivers_loaded_for_sanitizers();
     auto context = egl::create_gles32_context(*display, /*want_window=*/false);
     if (!context) {
       tried += "; " + context.error().message;

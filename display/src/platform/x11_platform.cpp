@@ -84,6 +84,7 @@ Result<std::unique_ptr<Platform>> create_x11_window_platform(int width_px, int h
     XCloseDisplay(x);
     return egl::failure("no EGL display on X11");
   }
+  egl::keep_drivers_loaded_for_sanitizers();
   auto context = egl::create_gles32_context(display, /*want_window=*/true);
   if (!context) {
     eglTerminate(display);

@@ -49,7 +49,7 @@ struct Config {
   TerrainConfig terrain;
   ViewConfig view;
   SunConfig sun;
-  AircraftPose camera{46.42, 7.87, 9500.0, 60.0, -4.0, 0.0};
+  AircraftPose camera{46.42, 7.87, 12000.0, 60.0, -4.0, 0.0};  // above the demo terrain's 3200 m peaks
   RunConfig run;
   std::string render_output = "svs-render.png";  // `svs render` output image
 };
