@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include <toml++/toml.h>
 
@@ -43,59 +44,67 @@ bool parse_int(const std::string& text, std::int64_t& v) {
   return ec == std::errc() && p == e;
 }
 
-template <typename Member>
-ConfigField number(std::string section, std::string key, std::string flag, double lo, double hi,
-                   std::string help, Member member) {
+// Where a field lives and what it is for; the value-specific builders below add
+// the type, its parser and its serialiser.
+ConfigField describe(std::string section, std::string key, std::string flag, std::string help,
+                     ConfigField::Type type, std::string expected) {
   ConfigField f;
   f.section = std::move(section);
   f.key = std::move(key);
   f.flag = std::move(flag);
   f.help = std::move(help);
-  f.expected = "a number in [" + format_double(lo) + ", " + format_double(hi) + "]";
+  f.type = type;
+  f.expected = std::move(expected);
+  return f;
+}
+
+// A numeric field (double or int64) checked against [lo, hi].
+template <typename Value, typename Member>
+ConfigField ranged(std::string section, std::string key, std::string flag, Value lo, Value hi,
+                   std::string help, Member member) {
+  constexpr bool kIsInteger = std::is_integral_v<Value>;
+  auto shown = [](Value v) {
+    if constexpr (kIsInteger) return std::to_string(v);
+    else return format_double(v);
+  };
+  ConfigField f = describe(std::move(section), std::move(key), std::move(flag), std::move(help),
+                           kIsInteger ? ConfigField::Type::kInteger : ConfigField::Type::kNumber,
+                           std::string(kIsInteger ? "an integer" : "a number") + " in [" + shown(lo) +
+                               ", " + shown(hi) + "]");
   f.set = [member, lo, hi](Config& cfg, const std::string& text, std::string& why) {
-    double v = 0.0;
-    if (!parse_double(text, v) || v < lo || v > hi) {
+    Value v{};
+    bool parsed = false;
+    if constexpr (std::is_integral_v<Value>) parsed = parse_int(text, v);
+    else parsed = parse_double(text, v);
+    if (!parsed || v < lo || v > hi) {
       why = "got '" + text + "'";
       return false;
     }
     member(cfg) = v;
     return true;
   };
-  f.get = [member](const Config& cfg) { return format_double(member(cfg)); };
+  f.get = [member, shown](const Config& cfg) { return shown(member(cfg)); };
   return f;
+}
+
+template <typename Member>
+ConfigField number(std::string section, std::string key, std::string flag, double lo, double hi,
+                   std::string help, Member member) {
+  return ranged<double>(std::move(section), std::move(key), std::move(flag), lo, hi, std::move(help), member);
 }
 
 template <typename Member>
 ConfigField integer(std::string section, std::string key, std::string flag, std::int64_t lo,
                     std::int64_t hi, std::string help, Member member) {
-  ConfigField f;
-  f.section = std::move(section);
-  f.key = std::move(key);
-  f.flag = std::move(flag);
-  f.help = std::move(help);
-  f.expected = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  f.set = [member, lo, hi](Config& cfg, const std::string& text, std::string& why) {
-    std::int64_t v = 0;
-    if (!parse_int(text, v) || v < lo || v > hi) {
-      why = "got '" + text + "'";
-      return false;
-    }
-    member(cfg) = v;
-    return true;
-  };
-  f.get = [member](const Config& cfg) { return std::to_string(member(cfg)); };
-  return f;
+  return ranged<std::int64_t>(std::move(section), std::move(key), std::move(flag), lo, hi, std::move(help),
+                              member);
 }
 
 template <typename Member>
 ConfigField text(std::string section, std::string key, std::string flag, std::string help,
                  Member member) {
-  ConfigField f;
-  f.section = std::move(section);
-  f.key = std::move(key);
-  f.flag = std::move(flag);
-  f.help = std::move(help);
-  f.expected = "a string";
+  ConfigField f = describe(std::move(section), std::move(key), std::move(flag), std::move(help),
+                           ConfigField::Type::kString, "a string");
   f.set = [member](Config& cfg, const std::string& t, std::string&) {
     member(cfg) = t;
     return true;
@@ -107,19 +116,14 @@ ConfigField text(std::string section, std::string key, std::string flag, std::st
 template <typename Member>
 ConfigField boolean(std::string section, std::string key, std::string flag, std::string help,
                     Member member) {
-  ConfigField f;
-  f.section = std::move(section);
-  f.key = std::move(key);
-  f.flag = std::move(flag);
-  f.help = std::move(help);
-  f.expected = "true or false";
+  ConfigField f = describe(std::move(section), std::move(key), std::move(flag), std::move(help),
+                           ConfigField::Type::kBoolean, "true or false");
   f.set = [member](Config& cfg, const std::string& t, std::string& why) {
-    if (t == "true") member(cfg) = true;
-    else if (t == "false") member(cfg) = false;
-    else {
+    if (t != "true" && t != "false") {
       why = "got '" + t + "'";
       return false;
     }
+    member(cfg) = t == "true";
     return true;
   };
   f.get = [member](const Config& cfg) { return member(cfg) ? "true" : "false"; };
@@ -198,10 +202,13 @@ std::string node_text(const toml::node& node, bool& ok) {
 }
 
 bool type_matches(const ConfigField& field, const toml::node& node) {
-  if (field.expected == "a string") return node.is_string();
-  if (field.expected == "true or false") return node.is_boolean();
-  if (field.expected.rfind("an integer", 0) == 0) return node.is_integer();
-  return node.is_number();
+  switch (field.type) {
+    case ConfigField::Type::kString: return node.is_string();
+    case ConfigField::Type::kBoolean: return node.is_boolean();
+    case ConfigField::Type::kInteger: return node.is_integer();
+    case ConfigField::Type::kNumber: return node.is_number();
+  }
+  return false;
 }
 
 }  // namespace

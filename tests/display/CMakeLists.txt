@@ -27,3 +27,13 @@ set_tests_properties(Svs.RejectsBadFlagValue PROPERTIES LABELS cli
 add_test(NAME Svs.RejectsMissingDem COMMAND svs render --dem /nonexistent/N00E000.hgt -o ${svs_cli_dir}/x.png)
 set_tests_properties(Svs.RejectsMissingDem PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "svs: error: .*/nonexistent/N00E000.hgt")
+add_test(NAME Svs.NamesMissingEglDisplay COMMAND ${CMAKE_COMMAND} -E env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json
+  $<TARGET_FILE:svs> render -o ${svs_cli_dir}/x.png)
+set_tests_properties(Svs.NamesMissingEglDisplay PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "svs: error: no EGL display for headless rendering \\(.*surfaceless")
+# The window path of the program; skipped (77) without DISPLAY except on CI.
+add_test(NAME Svs.RunsInAnX11Window COMMAND sh -c
+  "if [ -z \"$DISPLAY\" ]; then [ \"$CI\" = true ] && exit 1; exit 77; fi; exec \"$0\" run --window --frames 10 --capture-every 0 --out-dir \"$1\""
+  $<TARGET_FILE:svs> ${svs_cli_dir}/window)
+set_tests_properties(Svs.RunsInAnX11Window PROPERTIES LABELS cli SKIP_RETURN_CODE 77
+  PASS_REGULAR_EXPRESSION "X11 window.*frames 10 \\| p50")

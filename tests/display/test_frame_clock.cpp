@@ -84,3 +84,7 @@ TEST(FrameClock, WritesTimingJsonWithSummaryAndRecords) {
   std::filesystem::remove(path);
   EXPECT_FALSE(write_timing_json("/nonexistent/dir/t.json", clock.summary(), clock.records(), "").ok());
 }
+
+TEST(FrameClock, JsonStringEscapesQuotesBackslashesAndControls) {
+  EXPECT_EQ(json_string("a\"b\\c\nd\x01"), "\"a\\\"b\\\\c\\nd\\u0001\"");
+}

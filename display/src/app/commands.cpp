@@ -174,13 +174,14 @@ int command_run(const display::Config& cfg) {
 
   const display::FrameSummary summary = clock.summary();
   std::printf("svs run: %s\n", display::format_summary(summary).c_str());
-  char context[512];
-  std::snprintf(context, sizeof context,
-                "{\"platform\": \"%s\", \"width_px\": %lld, \"height_px\": %lld, \"triangles\": %zu, "
-                "\"stride\": %d, \"remeshes\": %zu, \"dem\": \"%s\"}",
-                display::to_string(session->platform->kind()), static_cast<long long>(cfg.view.width_px),
-                static_cast<long long>(cfg.view.height_px), scene->mesh.triangle_count(), scene->mesh.stride,
-                remeshes, scene->dem.source.c_str());
+  char numbers[256];
+  std::snprintf(numbers, sizeof numbers,
+                "\"width_px\": %lld, \"height_px\": %lld, \"triangles\": %zu, \"stride\": %d, \"remeshes\": %zu",
+                static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
+                scene->mesh.triangle_count(), scene->mesh.stride, remeshes);
+  const std::string context = "{\"platform\": " + display::json_string(display::to_string(session->platform->kind())) +
+                              ", \"gl\": " + display::json_string(session->platform->gl_description()) + ", " +
+                              numbers + ", \"dem\": " + display::json_string(scene->dem.source) + "}";
   const std::string json_path = (std::filesystem::path(cfg.run.output_dir) / cfg.run.timing_json).string();
   if (Status s = display::write_timing_json(json_path, summary, clock.records(), context); !s) return fail(s.error());
   std::printf("svs run: timing written to %s\n", json_path.c_str());

@@ -56,9 +56,11 @@ struct Config {
 
 // One option: where it lives in TOML and on the command line, and how to parse it.
 struct ConfigField {
+  enum class Type { kNumber, kInteger, kString, kBoolean };
   std::string section;      // TOML table
   std::string key;          // TOML key
   std::string flag;         // CLI flag without dashes ("" = file only)
+  Type type = Type::kNumber;
   std::string expected;     // "a number in [-90, 90]"
   std::string help;
   // Parses text into the field of cfg; false + message on a bad value.

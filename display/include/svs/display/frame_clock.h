@@ -69,6 +69,9 @@ FrameSummary summarize(const std::vector<FrameRecord>& records, double rate_hz,
 // "frames 300 | p50 12.3 ms | p99 20.1 ms | max 25.0 ms | missed 0 of 300 @ 30 Hz"
 std::string format_summary(const FrameSummary& summary);
 
+// A JSON string literal (quotes included) for text such as file paths.
+std::string json_string(const std::string& text);
+
 // Writes the summary and every frame record as JSON.
 Status write_timing_json(const std::string& path, const FrameSummary& summary,
                          const std::vector<FrameRecord>& records, const std::string& context_json);
