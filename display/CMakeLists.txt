@@ -9,8 +9,18 @@ add_library(svs_display
   src/capture.cpp
   src/config.cpp
   src/renderer.cpp
-  src/passes/sky_pass.cpp
+  src/gbuffer.cpp
+  src/atmosphere.cpp
+  src/terrain_vertices.cpp
+  src/passes/post_pass.cpp
   src/passes/terrain_pass.cpp
+  src/passes/shading_pass.cpp
+  src/passes/edge_pass.cpp
+  src/passes/grid_pass.cpp
+  src/passes/fog_pass.cpp
+  src/passes/aerial_pass.cpp
+  src/passes/dof_pass.cpp
+  src/passes/volumetric_pass.cpp
   src/passes/overlay_pass.cpp)
 add_library(svs::display ALIAS svs_display)
 target_include_directories(svs_display PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)

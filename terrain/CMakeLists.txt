@@ -6,7 +6,8 @@ add_library(svs_terrain
   src/geotiff_reader.cpp
   src/dem_readers.cpp
   src/procedural.cpp
-  src/grid_mesh.cpp)
+  src/grid_mesh.cpp
+  src/horizon.cpp)
 add_library(svs::terrain ALIAS svs_terrain)
 target_include_directories(svs_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_include_directories(svs_terrain SYSTEM PRIVATE ${GEOTIFF_INCLUDE_DIR} ${GeographicLib_INCLUDE_DIRS})

@@ -1,5 +1,6 @@
 #include "svs/display/config.h"
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <cmath>
@@ -130,6 +131,228 @@ ConfigField boolean(std::string section, std::string key, std::string flag, std:
   return f;
 }
 
+// One of a fixed set of names, mapped to an enum.
+template <typename Enum, typename Member>
+ConfigField choice(std::string section, std::string key, std::string flag, std::string help,
+                   std::vector<std::pair<std::string, Enum>> names, Member member) {
+  std::string expected = "one of";
+  for (const auto& [name, value] : names) expected += " \"" + name + "\"";
+  ConfigField f = describe(std::move(section), std::move(key), std::move(flag), std::move(help),
+                           ConfigField::Type::kChoice, expected);
+  f.set = [member, names](Config& cfg, const std::string& t, std::string& why) {
+    for (const auto& [name, value] : names) {
+      if (t == name) {
+        member(cfg) = value;
+        return true;
+      }
+    }
+    why = "got '" + t + "'";
+    return false;
+  };
+  f.get = [member, names](const Config& cfg) {
+    for (const auto& [name, value] : names) {
+      if (member(cfg) == value) return quote(name);
+    }
+    return quote("?");
+  };
+  return f;
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> items;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) {
+    const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    items.push_back(b == std::string::npos ? "" : item.substr(b, e - b + 1));
+  }
+  return items;
+}
+
+// An RGB colour: TOML [r, g, b] or "r,g,b" on the command line, each in [0, 1].
+template <typename Member>
+ConfigField colour(std::string section, std::string key, std::string flag, std::string help, Member member) {
+  ConfigField f = describe(std::move(section), std::move(key), std::move(flag), std::move(help),
+                           ConfigField::Type::kColour, "three numbers in [0, 1], e.g. [1.0, 0.5, 0.0]");
+  f.set = [member](Config& cfg, const std::string& t, std::string& why) {
+    const auto items = split_list(t);
+    Rgb rgb{};
+    bool ok = items.size() == 3;
+    for (std::size_t i = 0; ok && i < 3; ++i) {
+      double v = 0.0;
+      ok = parse_double(items[i], v) && v >= 0.0 && v <= 1.0;
+      rgb[i] = static_cast<float>(v);
+    }
+    if (!ok) {
+      why = "got '" + t + "'";
+      return false;
+    }
+    member(cfg) = rgb;
+    return true;
+  };
+  f.get = [member](const Config& cfg) {
+    const Rgb& c = member(cfg);
+    return "[" + format_double(c[0]) + ", " + format_double(c[1]) + ", " + format_double(c[2]) + "]";
+  };
+  return f;
+}
+
+// The post-processing order: names from post_pass_names(), each at most once, "shading" first.
+ConfigField pass_order() {
+  std::string expected = "a list of distinct pass names starting with \"shading\", from";
+  for (const auto& n : post_pass_names()) expected += " \"" + n + "\"";
+  ConfigField f = describe("passes", "order", "passes", "post-processing passes in order (absent = not run)",
+                           ConfigField::Type::kStringList, expected);
+  f.set = [](Config& cfg, const std::string& t, std::string& why) {
+    const auto items = split_list(t);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const auto& known = post_pass_names();
+      const bool valid = std::find(known.begin(), known.end(), items[i]) != known.end() &&
+                         std::find(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(i), items[i]) ==
+                             items.begin() + static_cast<std::ptrdiff_t>(i);
+      if (!valid) {
+        why = "got '" + items[i] + "'";
+        return false;
+      }
+    }
+    if (items.empty() || items.front() != "shading") {
+      why = "got '" + t + "'";
+      return false;
+    }
+    cfg.render.order = items;
+    return true;
+  };
+  f.get = [](const Config& cfg) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < cfg.render.order.size(); ++i) out += (i ? ", " : "") + quote(cfg.render.order[i]);
+    return out + "]";
+  };
+  return f;
+}
+
+void add_render_fields(std::vector<ConfigField>& f) {
+  // [shading]
+  f.push_back(boolean("shading", "enabled", "", "local illumination (false: unlit colour)",
+                      [](auto& c) -> auto& { return c.render.shading.enabled; }));
+  f.push_back(choice<ShadingModel>("shading", "model", "shading", "illumination model",
+                                   {{"lambert", ShadingModel::kLambert}, {"phong", ShadingModel::kPhong}},
+                                   [](auto& c) -> auto& { return c.render.shading.model; }));
+  f.push_back(number("shading", "ambient", "ambient", 0.0, 1.0, "ambient light fraction",
+                     [](auto& c) -> auto& { return c.render.shading.ambient; }));
+  f.push_back(boolean("shading", "ambient_occlusion", "", "ambient occlusion from horizon angles",
+                      [](auto& c) -> auto& { return c.render.shading.ambient_occlusion; }));
+  f.push_back(number("shading", "ao_strength", "", 0.0, 1.0, "ambient occlusion strength",
+                     [](auto& c) -> auto& { return c.render.shading.ao_strength; }));
+  f.push_back(boolean("shading", "shadows", "", "sun shadows from horizon angles",
+                      [](auto& c) -> auto& { return c.render.shading.shadows; }));
+  f.push_back(number("shading", "shadow_strength", "", 0.0, 1.0, "1 = shadowed terrain gets ambient light only",
+                     [](auto& c) -> auto& { return c.render.shading.shadow_strength; }));
+  f.push_back(number("shading", "specular", "", 0.0, 1.0, "Phong specular weight",
+                     [](auto& c) -> auto& { return c.render.shading.specular; }));
+  f.push_back(number("shading", "shininess", "", 1.0, 512.0, "Phong exponent",
+                     [](auto& c) -> auto& { return c.render.shading.shininess; }));
+  // [colouring]
+  f.push_back(choice<ColourScheme>("colouring", "scheme", "colouring", "terrain colour scheme",
+                                   {{"hypsometric", ColourScheme::kHypsometric},
+                                    {"natural", ColourScheme::kNatural},
+                                    {"relative_altitude", ColourScheme::kRelativeAltitude}},
+                                   [](auto& c) -> auto& { return c.render.colouring.scheme; }));
+  f.push_back(number("colouring", "red_below_ft", "", 0.0, 10000.0, "red: terrain above or within this below the aircraft",
+                     [](auto& c) -> auto& { return c.render.colouring.red_below_ft; }));
+  f.push_back(number("colouring", "yellow_below_ft", "", 0.0, 20000.0, "yellow: terrain down to this below the aircraft",
+                     [](auto& c) -> auto& { return c.render.colouring.yellow_below_ft; }));
+  // [edges]
+  f.push_back(boolean("edges", "enabled", "", "edge enhancement pass",
+                      [](auto& c) -> auto& { return c.render.edges.enabled; }));
+  f.push_back(boolean("edges", "silhouettes", "", "silhouettes from depth discontinuities (3x3)",
+                      [](auto& c) -> auto& { return c.render.edges.silhouettes; }));
+  f.push_back(number("edges", "silhouette_threshold", "", 0.0, 10.0, "relative depth jump that makes a silhouette",
+                     [](auto& c) -> auto& { return c.render.edges.silhouette_threshold; }));
+  f.push_back(colour("edges", "silhouette_colour", "", "silhouette line colour",
+                     [](auto& c) -> auto& { return c.render.edges.silhouette_colour; }));
+  f.push_back(number("edges", "silhouette_width_px", "", 0.5, 8.0, "silhouette width, pixels",
+                     [](auto& c) -> auto& { return c.render.edges.silhouette_width_px; }));
+  f.push_back(boolean("edges", "ridges", "", "ridge and valley lines from curvature",
+                      [](auto& c) -> auto& { return c.render.edges.ridges; }));
+  f.push_back(number("edges", "ridge_threshold", "", 0.0, 4.0, "curvature (normal change) that makes a ridge/valley line",
+                     [](auto& c) -> auto& { return c.render.edges.ridge_threshold; }));
+  f.push_back(colour("edges", "ridge_colour", "", "ridge line colour",
+                     [](auto& c) -> auto& { return c.render.edges.ridge_colour; }));
+  f.push_back(colour("edges", "valley_colour", "", "valley line colour",
+                     [](auto& c) -> auto& { return c.render.edges.valley_colour; }));
+  f.push_back(number("edges", "ridge_width_px", "", 0.5, 8.0, "ridge/valley sampling width, pixels",
+                     [](auto& c) -> auto& { return c.render.edges.ridge_width_px; }));
+  f.push_back(boolean("edges", "suggestive_contours", "", "suggestive contours (image-space minima of n.v)",
+                      [](auto& c) -> auto& { return c.render.edges.suggestive_contours; }));
+  f.push_back(number("edges", "contour_threshold", "", 0.0, 1.0, "n.v below which a minimum draws a contour",
+                     [](auto& c) -> auto& { return c.render.edges.contour_threshold; }));
+  f.push_back(colour("edges", "contour_colour", "", "suggestive contour colour",
+                     [](auto& c) -> auto& { return c.render.edges.contour_colour; }));
+  f.push_back(number("edges", "contour_width_px", "", 0.5, 8.0, "contour sampling width, pixels",
+                     [](auto& c) -> auto& { return c.render.edges.contour_width_px; }));
+  f.push_back(number("edges", "opacity", "", 0.0, 1.0, "line opacity",
+                     [](auto& c) -> auto& { return c.render.edges.opacity; }));
+  f.push_back(number("edges", "fade_distance_m", "", 100.0, 1.0e6, "lines fade out towards this distance",
+                     [](auto& c) -> auto& { return c.render.edges.fade_distance_m; }));
+  // [grid]
+  f.push_back(boolean("grid", "enabled", "", "geo-referenced grid",
+                      [](auto& c) -> auto& { return c.render.grid.enabled; }));
+  f.push_back(boolean("grid", "arc_minutes", "", "grid in arc-minutes of lat/lon (false: metres)",
+                      [](auto& c) -> auto& { return c.render.grid.arc_minutes; }));
+  f.push_back(number("grid", "spacing_m", "", 10.0, 1.0e6, "grid spacing, metres",
+                     [](auto& c) -> auto& { return c.render.grid.spacing_m; }));
+  f.push_back(number("grid", "spacing_arcmin", "", 0.05, 600.0, "grid spacing, arc-minutes",
+                     [](auto& c) -> auto& { return c.render.grid.spacing_arcmin; }));
+  f.push_back(number("grid", "width_px", "", 0.25, 8.0, "line width, pixels",
+                     [](auto& c) -> auto& { return c.render.grid.width_px; }));
+  f.push_back(colour("grid", "colour", "", "line colour",
+                     [](auto& c) -> auto& { return c.render.grid.colour; }));
+  f.push_back(number("grid", "opacity", "", 0.0, 1.0, "line opacity",
+                     [](auto& c) -> auto& { return c.render.grid.opacity; }));
+  f.push_back(number("grid", "fade_distance_m", "", 100.0, 1.0e6, "lines fade out towards this distance",
+                     [](auto& c) -> auto& { return c.render.grid.fade_distance_m; }));
+  // [fog]
+  f.push_back(boolean("fog", "enabled", "", "exponential height fog",
+                      [](auto& c) -> auto& { return c.render.fog.enabled; }));
+  f.push_back(number("fog", "density_per_km", "", 0.0, 10.0, "extinction at sea level, per km",
+                     [](auto& c) -> auto& { return c.render.fog.density_per_km; }));
+  f.push_back(number("fog", "height_falloff_per_km", "", 0.001, 10.0, "density falls by e per 1/this km of height",
+                     [](auto& c) -> auto& { return c.render.fog.height_falloff_per_km; }));
+  f.push_back(colour("fog", "colour", "", "fog colour",
+                     [](auto& c) -> auto& { return c.render.fog.colour; }));
+  // [aerial]
+  f.push_back(boolean("aerial", "enabled", "", "aerial perspective and physical sky",
+                      [](auto& c) -> auto& { return c.render.aerial.enabled; }));
+  f.push_back(number("aerial", "turbidity", "", 0.0, 20.0, "haze (Mie) multiplier, 1 = clear air",
+                     [](auto& c) -> auto& { return c.render.aerial.turbidity; }));
+  f.push_back(number("aerial", "sun_intensity", "", 0.0, 1000.0, "sun irradiance scale",
+                     [](auto& c) -> auto& { return c.render.aerial.sun_intensity; }));
+  f.push_back(number("aerial", "exposure", "", 0.0, 100.0, "tone-mapping exposure",
+                     [](auto& c) -> auto& { return c.render.aerial.exposure; }));
+  // [dof]
+  f.push_back(boolean("dof", "enabled", "", "depth of field",
+                      [](auto& c) -> auto& { return c.render.dof.enabled; }));
+  f.push_back(number("dof", "focus_distance_m", "", 1.0, 1.0e6, "focus distance, metres",
+                     [](auto& c) -> auto& { return c.render.dof.focus_distance_m; }));
+  f.push_back(number("dof", "focus_range_m", "", 0.0, 1.0e6, "sharp within this of the focus distance",
+                     [](auto& c) -> auto& { return c.render.dof.focus_range_m; }));
+  f.push_back(number("dof", "max_blur_px", "", 0.0, 32.0, "largest blur radius, pixels",
+                     [](auto& c) -> auto& { return c.render.dof.max_blur_px; }));
+  // [volumetric]
+  f.push_back(boolean("volumetric", "enabled", "", "volumetric light (light shafts, shadows in the air)",
+                      [](auto& c) -> auto& { return c.render.volumetric.enabled; }));
+  f.push_back(number("volumetric", "strength", "", 0.0, 1.0, "effect strength",
+                     [](auto& c) -> auto& { return c.render.volumetric.strength; }));
+  f.push_back(ranged<std::int64_t>("volumetric", "samples", "", 4, 128, "samples towards the sun",
+                                   [](auto& c) -> auto& { return c.render.volumetric.samples; }));
+  f.push_back(number("volumetric", "decay", "", 0.5, 1.0, "per-sample weight decay",
+                     [](auto& c) -> auto& { return c.render.volumetric.decay; }));
+  // [passes]
+  f.push_back(pass_order());
+  f.push_back(boolean("passes", "profile", "", "time every pass (glFinish after each)",
+                      [](auto& c) -> auto& { return c.render.profile_passes; }));
+}
+
 std::vector<ConfigField> make_fields() {
   constexpr double kMaxAltFt = 60000.0;
   std::vector<ConfigField> f;
@@ -162,11 +385,10 @@ std::vector<ConfigField> make_fields() {
   f.push_back(number("view", "hfov_deg", "hfov", 10.0, 150.0, "horizontal field of view, degrees",
                      [](auto& c) -> auto& { return c.view.horizontal_fov_deg; }));
   f.push_back(number("sun", "azimuth_deg", "sun-azimuth", -360.0, 360.0, "sun azimuth from north, degrees",
-                     [](auto& c) -> auto& { return c.sun.azimuth_deg; }));
+                     [](auto& c) -> auto& { return c.render.shading.sun_azimuth_deg; }));
   f.push_back(number("sun", "elevation_deg", "sun-elevation", -90.0, 90.0, "sun elevation, degrees",
-                     [](auto& c) -> auto& { return c.sun.elevation_deg; }));
-  f.push_back(number("sun", "ambient", "ambient", 0.0, 1.0, "ambient light fraction",
-                     [](auto& c) -> auto& { return c.sun.ambient; }));
+                     [](auto& c) -> auto& { return c.render.shading.sun_elevation_deg; }));
+  add_render_fields(f);
   f.push_back(number("run", "rate_hz", "rate", 1.0, 240.0, "fixed frame rate, Hz",
                      [](auto& c) -> auto& { return c.run.rate_hz; }));
   f.push_back(integer("run", "frames", "frames", 1, 100000000, "frames to run",
@@ -197,6 +419,16 @@ std::string node_text(const toml::node& node, bool& ok) {
     return os.str();
   }
   if (node.is_boolean()) return *node.value<bool>() ? "true" : "false";
+  if (const auto* array = node.as_array()) {  // lists become "a,b,c", parsed by the field
+    std::string out;
+    for (std::size_t i = 0; i < array->size(); ++i) {
+      bool item_ok = false;
+      const std::string item = node_text(*array->get(i), item_ok);
+      if (!item_ok || array->get(i)->is_array()) return ok = false, std::string();
+      out += (i ? "," : "") + item;
+    }
+    return out;
+  }
   ok = false;
   return {};
 }
@@ -207,6 +439,9 @@ bool type_matches(const ConfigField& field, const toml::node& node) {
     case ConfigField::Type::kBoolean: return node.is_boolean();
     case ConfigField::Type::kInteger: return node.is_integer();
     case ConfigField::Type::kNumber: return node.is_number();
+    case ConfigField::Type::kChoice: return node.is_string();
+    case ConfigField::Type::kColour: return node.is_array();
+    case ConfigField::Type::kStringList: return node.is_array();
   }
   return false;
 }
@@ -235,7 +470,7 @@ Status load_config_text(const std::string& text, const std::string& name, Config
     if (table == nullptr) {
       return make_error(ErrorCode::kConfig, name + ": top-level key '" + section +
                                                 "' is not a table; expected one of [terrain] [camera] "
-                                                "[view] [sun] [run] [render]");
+                                                "[view] [sun] [shading] [colouring] [edges] [grid] [fog] [aerial] [dof] [volumetric] [passes] [run] [render]");
     }
     for (const auto& [key_key, node] : *table) {
       const std::string key(key_key.str());

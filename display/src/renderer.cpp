@@ -1,26 +1,91 @@
 #include "svs/display/renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "gbuffer.h"
 #include "gl/gl_objects.h"
+#include "passes/aerial_pass.h"
+#include "passes/dof_pass.h"
+#include "passes/edge_pass.h"
+#include "passes/fog_pass.h"
+#include "passes/grid_pass.h"
 #include "passes/overlay_pass.h"
-#include "passes/sky_pass.h"
+#include "passes/shading_pass.h"
 #include "passes/terrain_pass.h"
+#include "passes/volumetric_pass.h"
+#include "svs/core/clock.h"
+#include "svs/display/atmosphere.h"
+#include "terrain_vertices.h"
 
 namespace svs::display {
 
+namespace {
+
+gl::Texture make_lut(int w, int h, const std::vector<float>& rgba) {
+  GLuint n = 0;
+  glGenTextures(1, &n);
+  glBindTexture(GL_TEXTURE_2D, n);
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA16F, w, h);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return gl::Texture(n);
+}
+
+glm::vec3 sun_direction(const ShadingSettings& s) {
+  const double az = glm::radians(s.sun_azimuth_deg), el = glm::radians(s.sun_elevation_deg);
+  return {static_cast<float>(std::sin(az) * std::cos(el)), static_cast<float>(std::cos(az) * std::cos(el)),
+          static_cast<float>(std::sin(el))};
+}
+
+}  // namespace
+
 struct Renderer::Impl {
   Platform* platform = nullptr;
-  int width = 0;
-  int height = 0;
-  gl::Framebuffer fbo;
-  gl::Renderbuffer colour;
-  gl::Renderbuffer depth;
-  std::optional<SkyPass> sky;
+  std::optional<GBuffer> gbuffer;
   std::optional<TerrainPass> terrain;
   std::optional<OverlayPass> overlay;
-  Lighting lighting;
+  std::vector<std::unique_ptr<PostPass>> passes;  // every known pass, by name
+  gl::Program present_program;
+  gl::VertexArray fullscreen_vao;
+  RenderSettings settings;
+  terrain::Geodetic scene_origin;
+  // Atmosphere tables and what they were built for.
+  gl::Texture inscatter, transmittance, sky;
+  AtmosphereParams atmosphere_built{-1e9, -1e9, -1.0, 0.0};
+  double mie_g = 0.8;
+  double max_distance_m = 200000.0;
+
+  PostPass* pass(const std::string& name) {
+    for (auto& p : passes) {
+      if (name == p->name()) return p.get();
+    }
+    return nullptr;
+  }
+
+  void update_atmosphere(double eye_height_m) {
+    const AtmosphereParams wanted{eye_height_m, settings.shading.sun_elevation_deg, settings.aerial.turbidity,
+                                  max_distance_m};
+    // Rebuilt when the eye moves 100 m vertically or the sun or haze changes (<1 ms of CPU).
+    if (std::abs(wanted.eye_height_m - atmosphere_built.eye_height_m) < 100.0 &&
+        wanted.sun_elevation_deg == atmosphere_built.sun_elevation_deg &&
+        wanted.turbidity == atmosphere_built.turbidity) {
+      return;
+    }
+    const AtmosphereLuts luts = build_atmosphere_luts(wanted);
+    inscatter = make_lut(AtmosphereLuts::kElevations, AtmosphereLuts::kDistances, luts.inscatter);
+    transmittance = make_lut(AtmosphereLuts::kElevations, AtmosphereLuts::kDistances, luts.transmittance);
+    sky = make_lut(AtmosphereLuts::kSkyElevations, 1, luts.sky);
+    mie_g = luts.mie_g;
+    atmosphere_built = wanted;
+  }
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -29,60 +94,112 @@ Renderer::~Renderer() = default;
 Result<std::unique_ptr<Renderer>> Renderer::create(Platform& platform, int width_px, int height_px) {
   auto impl = std::make_unique<Impl>();
   impl->platform = &platform;
-  impl->width = width_px;
-  impl->height = height_px;
-
-  // Offscreen target: RGBA8 + 24-bit depth. Every frame renders here; a window
-  // gets a blit, a capture a readback, so both paths show identical pixels.
-  impl->fbo = gl::make_framebuffer();
-  impl->colour = gl::make_renderbuffer();
-  impl->depth = gl::make_renderbuffer();
-  glBindRenderbuffer(GL_RENDERBUFFER, impl->colour.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_px, height_px);
-  glBindRenderbuffer(GL_RENDERBUFFER, impl->depth.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width_px, height_px);
-  glBindFramebuffer(GL_FRAMEBUFFER, impl->fbo.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, impl->colour.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, impl->depth.get());
-  const GLenum fb_status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (fb_status != GL_FRAMEBUFFER_COMPLETE) {
-    return make_error(ErrorCode::kPlatform, "offscreen framebuffer incomplete (" +
-                                                std::to_string(width_px) + "x" +
-                                                std::to_string(height_px) + ")");
-  }
-  auto sky = SkyPass::create();
-  if (!sky) return sky.error();
-  impl->sky.emplace(std::move(*sky));
+  auto gbuffer = GBuffer::create(width_px, height_px);
+  if (!gbuffer) return gbuffer.error();
+  impl->gbuffer.emplace(std::move(*gbuffer));
   auto terrain_pass = TerrainPass::create();
   if (!terrain_pass) return terrain_pass.error();
   impl->terrain.emplace(std::move(*terrain_pass));
   auto overlay = OverlayPass::create();
   if (!overlay) return overlay.error();
   impl->overlay.emplace(std::move(*overlay));
+  for (auto create : {ShadingPass::create, EdgePass::create, GridPass::create, AerialPass::create, FogPass::create,
+                      DofPass::create, VolumetricPass::create}) {
+    auto pass = create();
+    if (!pass) return pass.error();
+    impl->passes.push_back(std::move(*pass));
+  }
+  auto present = gl::build_program("fullscreen.vert", "present.frag");
+  if (!present) return present.error();
+  impl->present_program = std::move(*present);
+  impl->fullscreen_vao = gl::make_vertex_array();
   if (Status s = gl::check("renderer setup"); !s) return s.error();
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
 
-int Renderer::width_px() const { return impl_->width; }
-int Renderer::height_px() const { return impl_->height; }
+int Renderer::width_px() const { return impl_->gbuffer->width(); }
+int Renderer::height_px() const { return impl_->gbuffer->height(); }
 
-Status Renderer::set_terrain(const terrain::GridMesh& mesh) { return impl_->terrain->upload(mesh); }
-void Renderer::set_lighting(const Lighting& lighting) { impl_->lighting = lighting; }
+Status Renderer::set_terrain(const terrain::GridMesh& mesh, const terrain::LocalFrame& frame,
+                             const terrain::DemGrid* horizon_dem) {
+  impl_->scene_origin = frame.origin();
+  const std::vector<TerrainVertex> vertices = build_terrain_vertices(mesh, frame, horizon_dem);
+  return impl_->terrain->upload(vertices, mesh.indices, mesh.mesh_origin_enu);
+}
 
-Result<RenderStats> Renderer::render(const Camera& camera, const symbology::Overlay* overlay,
-                                     bool draw_terrain) {
+void Renderer::set_settings(const RenderSettings& settings) { impl_->settings = settings; }
+const RenderSettings& Renderer::settings() const { return impl_->settings; }
+
+Result<RenderStats> Renderer::render(const Camera& camera, const symbology::Overlay* overlay, bool draw_terrain) {
+  Impl& m = *impl_;
+  const GBuffer& g = *m.gbuffer;
   RenderStats stats;
-  glBindFramebuffer(GL_FRAMEBUFFER, impl_->fbo.get());
-  glViewport(0, 0, impl_->width, impl_->height);
+  const RenderSettings& settings = m.settings;
+  TimePoint mark = Clock::now();
+  auto lap = [&](const char* name) {
+    if (!settings.profile_passes) return;
+    glFinish();
+    const TimePoint now = Clock::now();
+    stats.pass_ms.emplace_back(name, seconds_between(mark, now) * 1000.0);
+    mark = now;
+  };
+
+  const double eye_height_m = camera.pose().altitude_ft_msl * 0.3048;
+  m.update_atmosphere(eye_height_m);
+  FrameContext frame;
+  frame.camera = &camera;
+  frame.settings = &settings;
+  frame.gbuffer = &g;
+  frame.inverse_view_projection = glm::mat4(glm::inverse(camera.projection() * camera.view_rotation()));
+  frame.sun_direction = sun_direction(settings.shading);
+  frame.eye_enu = camera.eye_enu();
+  frame.eye_height_m = eye_height_m;
+  frame.scene_origin_lat_deg = m.scene_origin.lat_deg;
+  frame.scene_origin_lon_deg = m.scene_origin.lon_deg;
+  frame.atmosphere_inscatter = m.inscatter.get();
+  frame.atmosphere_transmittance = m.transmittance.get();
+  frame.atmosphere_sky = m.sky.get();
+  frame.atmosphere_max_distance_m = m.max_distance_m;
+  frame.atmosphere_mie_g = m.mie_g;
+
+  // G-buffer: cleared to layer 0 (sky) everywhere.
+  glBindFramebuffer(GL_FRAMEBUFFER, g.framebuffer());
+  glViewport(0, 0, g.width(), g.height());
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (draw_terrain) stats.triangles = m.terrain->draw(camera, settings, frame.sun_direction, eye_height_m);
+  lap("gbuffer");
+
+  int source = -1;  // -1: nothing yet
+  if (draw_terrain) {
+    for (const std::string& name : settings.order) {
+      PostPass* pass = m.pass(name);
+      if (pass == nullptr || !pass->enabled(settings)) continue;
+      const int target = source == 0 ? 1 : 0;
+      glBindFramebuffer(GL_FRAMEBUFFER, g.colour_framebuffer(target));
+      pass->run(frame, source < 0 ? g.colour_texture(1) : g.colour_texture(source));
+      source = target;
+      lap(pass->name());
+    }
+  }
+
+  // Output: the post-processed colour (or black when terrain is removed), then symbology.
+  glBindFramebuffer(GL_FRAMEBUFFER, g.output_framebuffer());
+  glViewport(0, 0, g.width(), g.height());
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (draw_terrain) {
-    impl_->sky->draw(camera, impl_->lighting);
-    stats.triangles = impl_->terrain->draw(camera, impl_->lighting);
+  if (source >= 0) {
+    glUseProgram(m.present_program.get());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, g.colour_texture(source));
+    glUniform1i(gl::uniform(m.present_program, "u_colour"), 0);
+    glDisable(GL_DEPTH_TEST);
+    glBindVertexArray(m.fullscreen_vao.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
   }
-  if (overlay != nullptr) {
-    stats.overlay_segments = impl_->overlay->draw(*overlay, impl_->width, impl_->height);
-  }
+  if (overlay != nullptr) stats.overlay_segments = m.overlay->draw(*overlay, g.width(), g.height());
+  lap("present+overlay");
   if (Status s = gl::check("frame"); !s) return s.error();
   return stats;
 }
@@ -91,31 +208,69 @@ void Renderer::finish() { glFinish(); }
 
 Status Renderer::present() {
   if (!impl_->platform->has_window()) return {};
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->fbo.get());
+  const GBuffer& g = *impl_->gbuffer;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.output_framebuffer());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, impl_->width, impl_->height, 0, 0, impl_->width, impl_->height,
-                    GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, impl_->fbo.get());
+  glBlitFramebuffer(0, 0, g.width(), g.height(), 0, 0, g.width(), g.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.output_framebuffer());
   if (Status s = gl::check("present blit"); !s) return s;
   return impl_->platform->present();
 }
 
 Result<Image> Renderer::read_frame() {
+  const GBuffer& g = *impl_->gbuffer;
   Image image;
-  image.width = impl_->width;
-  image.height = impl_->height;
-  const std::size_t row = static_cast<std::size_t>(impl_->width) * 4;
-  std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(impl_->height));
-  glBindFramebuffer(GL_FRAMEBUFFER, impl_->fbo.get());
+  image.width = g.width();
+  image.height = g.height();
+  const std::size_t row = static_cast<std::size_t>(g.width()) * 4;
+  std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(g.height()));
+  glBindFramebuffer(GL_FRAMEBUFFER, g.output_framebuffer());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, impl_->width, impl_->height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  glReadPixels(0, 0, g.width(), g.height(), GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
   if (Status s = gl::check("read frame"); !s) return s.error();
   image.rgba.resize(bottom_up.size());
-  for (int y = 0; y < impl_->height; ++y) {  // GL rows are bottom-up
-    std::copy_n(bottom_up.data() + static_cast<std::size_t>(impl_->height - 1 - y) * row, row,
+  for (int y = 0; y < g.height(); ++y) {  // GL rows are bottom-up
+    std::copy_n(bottom_up.data() + static_cast<std::size_t>(g.height() - 1 - y) * row, row,
                 image.rgba.data() + static_cast<std::size_t>(y) * row);
   }
   return image;
+}
+
+Result<FloatImage> Renderer::read_gbuffer(GBufferQuantity quantity) {
+  const GBuffer& g = *impl_->gbuffer;
+  const std::size_t n = static_cast<std::size_t>(g.width()) * static_cast<std::size_t>(g.height());
+  std::vector<float> rgba(n * 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.framebuffer());
+  const bool layer = quantity == GBufferQuantity::kLayer;
+  glReadBuffer(layer ? GL_COLOR_ATTACHMENT0 + kAlbedo : GL_COLOR_ATTACHMENT0 + kPosition);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  if (layer) {
+    std::vector<std::uint8_t> bytes(n * 4);
+    glReadPixels(0, 0, g.width(), g.height(), GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+    for (std::size_t i = 0; i < n * 4; ++i) rgba[i] = bytes[i];
+  } else {
+    glReadPixels(0, 0, g.width(), g.height(), GL_RGBA, GL_FLOAT, rgba.data());
+  }
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  if (Status s = gl::check("read G-buffer"); !s) return s.error();
+  FloatImage out;
+  out.width = g.width();
+  out.height = g.height();
+  out.values.resize(n);
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      const std::size_t src = (static_cast<std::size_t>(g.height() - 1 - y) * static_cast<std::size_t>(g.width()) + static_cast<std::size_t>(x)) * 4;
+      float v = 0.0f;
+      switch (quantity) {
+        case GBufferQuantity::kLayer: v = rgba[src + 3]; break;  // layer id (0..255)
+        case GBufferQuantity::kLinearDepth: v = rgba[src + 3]; break;
+        case GBufferQuantity::kDistance: v = std::sqrt(rgba[src] * rgba[src] + rgba[src + 1] * rgba[src + 1] + rgba[src + 2] * rgba[src + 2]); break;
+        case GBufferQuantity::kHeightAboveEye: v = rgba[src + 2]; break;
+      }
+      out.values[static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width()) + static_cast<std::size_t>(x)] = v;
+    }
+  }
+  return out;
 }
 
 }  // namespace svs::display

@@ -64,7 +64,7 @@ void BM_TerrainFrame(benchmark::State& state) {
   options.radius_m = 40000.0;
   options.max_triangles = static_cast<std::size_t>(state.range(0));
   auto mesh = svs::terrain::build_grid_mesh(w.dem, *w.frame, options);
-  if (!mesh || !w.renderer->set_terrain(*mesh)) {
+  if (!mesh || !w.renderer->set_terrain(*mesh, *w.frame, &w.dem)) {
     state.SkipWithError("mesh build/upload failed");
     return;
   }

@@ -43,7 +43,7 @@ inline Result<KauaiScene> load_kauai(std::size_t max_triangles = 200000) {
 // Renders one frame of the scene at a pose; leaves it in the renderer.
 inline Result<display::Image> render_kauai(display::Renderer& renderer, const KauaiScene& scene,
                                            const display::AircraftPose& pose) {
-  if (Status s = renderer.set_terrain(scene.mesh); !s) return s.error();
+  if (Status s = renderer.set_terrain(scene.mesh, *scene.frame, &scene.dem); !s) return s.error();
   display::Camera camera(*scene.frame, nullptr);
   camera.set_viewport(renderer.width_px(), renderer.height_px());
   camera.set_pose(pose);

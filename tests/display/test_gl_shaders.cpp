@@ -5,6 +5,7 @@
 
 #include "gl/gl_objects.h"
 #include "svs/display/platform.h"
+#include "svs/shaders/embedded.h"
 
 using namespace svs;
 using namespace svs::display;
@@ -20,11 +21,18 @@ TEST(GlShaders, HeadlessPlatformGivesGles32) {
 TEST(GlShaders, EveryEmbeddedProgramCompilesAndLinks) {
   auto platform = create_headless_platform();
   ASSERT_TRUE(platform.ok()) << platform.error().message;
-  for (auto [vs, fs] : {std::pair{"terrain.vert", "terrain.frag"}, std::pair{"sky.vert", "sky.frag"},
-                        std::pair{"overlay.vert", "overlay.frag"}}) {
-    auto program = gl::build_program(vs, fs);
-    EXPECT_TRUE(program.ok()) << (program.ok() ? "" : program.error().message);
+  // Each X.frag pairs with X.vert when there is one, else with the post passes' fullscreen.vert.
+  int programs = 0;
+  for (const auto& shader : shaders::all()) {
+    const std::string name(shader.name);
+    if (name.size() < 5 || name.substr(name.size() - 5) != ".frag") continue;
+    const std::string stem = name.substr(0, name.size() - 5);
+    const std::string vertex = shaders::find(stem + ".vert") != nullptr ? stem + ".vert" : "fullscreen.vert";
+    auto program = gl::build_program(vertex, name);
+    EXPECT_TRUE(program.ok()) << name << ": " << (program.ok() ? "" : program.error().message);
+    ++programs;
   }
+  EXPECT_GE(programs, 10);
 }
 
 TEST(GlShaders, CompileErrorNamesTheFileAndLine) {

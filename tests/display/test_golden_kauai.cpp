@@ -83,7 +83,7 @@ TEST_F(GoldenKauai, RemovesTerrainButKeepsSymbologyWithoutValidPose) {
   SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
   auto scene = load_kauai(20000);
   ASSERT_TRUE(scene.ok());
-  ASSERT_TRUE(renderer_->set_terrain(scene->mesh).ok());
+  ASSERT_TRUE(renderer_->set_terrain(scene->mesh, *scene->frame, nullptr).ok());
   display::Camera camera(*scene->frame, nullptr);
   camera.set_viewport(512, 384);
   camera.set_pose(kauai_pose());

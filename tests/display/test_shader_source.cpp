@@ -19,8 +19,10 @@ ShaderLookup lookup_in(const std::map<std::string, std::string>& files) {
 }  // namespace
 
 TEST(ShaderSource, EveryShaderFileIsEmbeddedAndAssembles) {
-  ASSERT_GE(shaders::all().size(), 6u);
-  for (const char* name : {"terrain.vert", "terrain.frag", "sky.vert", "sky.frag", "overlay.vert", "overlay.frag"}) {
+  ASSERT_GE(shaders::all().size(), 10u);
+  for (const auto& shader : shaders::all()) {
+    const std::string name(shader.name);
+    if (name.rfind("common/", 0) == 0) continue;  // snippets, included by the stages
     auto a = assemble_shader(name);
     ASSERT_TRUE(a.ok()) << name << ": " << a.error().message;
     EXPECT_EQ(a->text.rfind("#version 320 es", 0), 0u) << name;

@@ -30,11 +30,7 @@ Result<Session> open_session(const display::Config& cfg, bool window) {
   spdlog::info("{}: {}", display::to_string((*platform)->kind()), (*platform)->gl_description());
   auto renderer = display::Renderer::create(**platform, w, h);
   if (!renderer) return renderer.error();
-  display::Lighting lighting;
-  lighting.sun_azimuth_deg = cfg.sun.azimuth_deg;
-  lighting.sun_elevation_deg = cfg.sun.elevation_deg;
-  lighting.ambient = cfg.sun.ambient;
-  (*renderer)->set_lighting(lighting);
+  (*renderer)->set_settings(cfg.render);
   return Session{std::move(*platform), std::move(*renderer)};
 }
 
@@ -72,7 +68,7 @@ int command_render(const display::Config& cfg) {
   auto session = open_session(cfg, /*window=*/false);
   if (!session) return fail(session.error());
   auto& renderer = *session->renderer;
-  if (Status s = renderer.set_terrain(scene->mesh); !s) return fail(s.error());
+  if (Status s = renderer.set_terrain(scene->mesh, *scene->frame, &scene->dem); !s) return fail(s.error());
   const display::Camera camera = make_camera(*scene, cfg);
   const symbology::Overlay overlay = attitude_overlay(camera, true);
   auto stats = renderer.render(camera, &overlay);
@@ -93,7 +89,7 @@ int command_run(const display::Config& cfg) {
   auto session = open_session(cfg, cfg.run.window);
   if (!session) return fail(session.error());
   auto& renderer = *session->renderer;
-  if (Status s = renderer.set_terrain(scene->mesh); !s) return fail(s.error());
+  if (Status s = renderer.set_terrain(scene->mesh, *scene->frame, &scene->dem); !s) return fail(s.error());
   std::printf("svs run: %s, mesh %zu triangles (stride %d) built in %.1f ms, %lld frames at %.0f Hz, %s\n",
               scene->dem.source.c_str(), scene->mesh.triangle_count(), scene->mesh.stride,
               scene->mesh_build_ms, static_cast<long long>(cfg.run.frames), cfg.run.rate_hz,
@@ -166,7 +162,7 @@ int command_run(const display::Config& cfg) {
     // Keep the aircraft inside the inner half of the meshed window.
     if (glm::length(glm::dvec2(camera.eye_enu() - mesh_centre)) > cfg.terrain.radius_m / 2.0) {
       if (Status s = remesh(*scene, cfg, camera.pose().lat_deg, camera.pose().lon_deg); !s) return fail(s.error());
-      if (Status s = renderer.set_terrain(scene->mesh); !s) return fail(s.error());
+      if (Status s = renderer.set_terrain(scene->mesh, *scene->frame, &scene->dem); !s) return fail(s.error());
       mesh_centre = camera.eye_enu();
       ++remeshes;
     }

@@ -2,89 +2,73 @@
 
 #include <cmath>
 #include <cstddef>
-#include <vector>
 
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/trigonometric.hpp>
 
 namespace svs::display {
-namespace {
-
-// Interleaved vertex: 32 bytes.
-struct TerrainVertex {
-  float position[3];
-  float normal[3];
-  float height_m;
-  float void_flag;
-};
-
-}  // namespace
 
 Result<TerrainPass> TerrainPass::create() {
-  auto program = gl::build_program("terrain.vert", "terrain.frag");
+  auto program = gl::build_program("gbuffer_terrain.vert", "gbuffer_terrain.frag");
   if (!program) return program.error();
   TerrainPass pass;
   pass.program_ = std::move(*program);
-  pass.u_vp_ = gl::uniform(pass.program_, "u_view_projection");
-  pass.u_origin_minus_eye_ = gl::uniform(pass.program_, "u_origin_minus_eye");
-  pass.u_sun_ = gl::uniform(pass.program_, "u_sun_direction");
-  pass.u_ambient_ = gl::uniform(pass.program_, "u_ambient");
-  pass.u_haze_ = gl::uniform(pass.program_, "u_haze_colour");
-  pass.u_haze_distance_ = gl::uniform(pass.program_, "u_haze_distance_m");
   pass.vao_ = gl::make_vertex_array();
   pass.vertices_ = gl::make_buffer();
   pass.indices_ = gl::make_buffer();
   return pass;
 }
 
-Status TerrainPass::upload(const terrain::GridMesh& mesh) {
-  std::vector<TerrainVertex> vertices(mesh.positions.size());
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    const auto& p = mesh.positions[i];
-    const auto& n = mesh.normals[i];
-    vertices[i] = {{p.x, p.y, p.z}, {n.x, n.y, n.z}, mesh.heights_m[i],
-                   static_cast<float>(mesh.void_flags[i])};
-  }
+Status TerrainPass::upload(const std::vector<TerrainVertex>& vertices, const std::vector<std::uint32_t>& indices,
+                           const glm::dvec3& mesh_origin_enu) {
   glBindVertexArray(vao_.get());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(TerrainVertex)),
-               vertices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(TerrainVertex)), vertices.data(),
+               GL_STATIC_DRAW);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-               static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-               mesh.indices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+               indices.data(), GL_STATIC_DRAW);
   const auto stride = static_cast<GLsizei>(sizeof(TerrainVertex));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(TerrainVertex, position)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(TerrainVertex, normal)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(TerrainVertex, height_m)));
-  glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<const void*>(offsetof(TerrainVertex, void_flag)));
+  struct Attribute {
+    GLint size;
+    std::size_t offset;
+  };
+  const Attribute attributes[] = {
+      {3, offsetof(TerrainVertex, position)}, {3, offsetof(TerrainVertex, normal)},
+      {1, offsetof(TerrainVertex, height_m)}, {1, offsetof(TerrainVertex, void_flag)},
+      {2, offsetof(TerrainVertex, geo_deg)},  {4, offsetof(TerrainVertex, horizon)},
+      {4, offsetof(TerrainVertex, horizon) + 4 * sizeof(float)}};
+  for (GLuint i = 0; i < std::size(attributes); ++i) {
+    glEnableVertexAttribArray(i);
+    glVertexAttribPointer(i, attributes[i].size, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(attributes[i].offset));
+  }
   glBindVertexArray(0);
-  index_count_ = static_cast<GLsizei>(mesh.indices.size());
-  mesh_origin_enu_ = mesh.mesh_origin_enu;
+  index_count_ = static_cast<GLsizei>(indices.size());
+  mesh_origin_enu_ = mesh_origin_enu;
   return gl::check("terrain upload");
 }
 
-std::size_t TerrainPass::draw(const Camera& camera, const Lighting& lighting) const {
+std::size_t TerrainPass::draw(const Camera& camera, const RenderSettings& settings, const glm::vec3& sun_direction,
+                              double aircraft_height_m) const {
   if (index_count_ == 0) return 0;
   const glm::vec3 origin_minus_eye(mesh_origin_enu_ - camera.eye_enu());  // double, then float
-  const double az = glm::radians(lighting.sun_azimuth_deg);
-  const double el = glm::radians(lighting.sun_elevation_deg);
-  const glm::vec3 sun(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
+  const auto& c = settings.colouring;
+  const auto& s = settings.shading;
+  auto loc = [this](const char* name) { return gl::uniform(program_, name); };
   glUseProgram(program_.get());
-  glUniformMatrix4fv(u_vp_, 1, GL_FALSE, glm::value_ptr(camera.view_projection_f()));
-  glUniform3fv(u_origin_minus_eye_, 1, glm::value_ptr(origin_minus_eye));
-  glUniform3fv(u_sun_, 1, glm::value_ptr(sun));
-  glUniform1f(u_ambient_, static_cast<float>(lighting.ambient));
-  glUniform3fv(u_haze_, 1, glm::value_ptr(lighting.haze_colour));
-  glUniform1f(u_haze_distance_, static_cast<float>(lighting.haze_distance_m));
+  glUniformMatrix4fv(loc("u_view_projection"), 1, GL_FALSE, glm::value_ptr(camera.view_projection_f()));
+  glUniform3fv(loc("u_origin_minus_eye"), 1, glm::value_ptr(origin_minus_eye));
+  glUniform1i(loc("u_scheme"), static_cast<int>(c.scheme));
+  glUniform1f(loc("u_aircraft_height_m"), static_cast<float>(aircraft_height_m));
+  glUniform1f(loc("u_red_below_m"), static_cast<float>(c.red_below_ft * 0.3048));
+  glUniform1f(loc("u_yellow_below_m"), static_cast<float>(c.yellow_below_ft * 0.3048));
+  glUniform3fv(loc("u_view_forward"), 1, glm::value_ptr(glm::vec3(camera.forward_enu())));
+  glUniform3fv(loc("u_sun_direction"), 1, glm::value_ptr(sun_direction));
+  double azimuth = std::fmod(s.sun_azimuth_deg, 360.0);
+  if (azimuth < 0.0) azimuth += 360.0;
+  glUniform1f(loc("u_sun_azimuth_rad"), static_cast<float>(glm::radians(azimuth)));
+  glUniform1f(loc("u_sun_elevation_sin"), static_cast<float>(std::sin(glm::radians(s.sun_elevation_deg))));
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glEnable(GL_CULL_FACE);

@@ -1,19 +1,23 @@
-// Shaded terrain: Lambert + hypsometric colour, drawn relative to the eye.
+// G-buffer pass for the terrain: colour scheme, normal, eye-relative position,
+// horizon-map terms (shaders/gbuffer_terrain.vert|frag).
 #pragma once
 #include <glm/ext/vector_double3.hpp>
 
 #include "gl/gl_objects.h"
 #include "svs/display/camera.h"
-#include "svs/display/renderer.h"
-#include "svs/terrain/grid_mesh.h"
+#include "svs/display/render_settings.h"
+#include "terrain_vertices.h"
 
 namespace svs::display {
 
 class TerrainPass {
  public:
   static Result<TerrainPass> create();
-  Status upload(const terrain::GridMesh& mesh);
-  std::size_t draw(const Camera& camera, const Lighting& lighting) const;  // triangles drawn
+  Status upload(const std::vector<TerrainVertex>& vertices, const std::vector<std::uint32_t>& indices,
+                const glm::dvec3& mesh_origin_enu);
+  // Draws into the bound G-buffer; returns triangles drawn.
+  std::size_t draw(const Camera& camera, const RenderSettings& settings, const glm::vec3& sun_direction,
+                   double aircraft_height_m) const;
 
  private:
   gl::Program program_;
@@ -22,8 +26,6 @@ class TerrainPass {
   gl::Buffer indices_;
   GLsizei index_count_ = 0;
   glm::dvec3 mesh_origin_enu_{0.0};
-  GLint u_vp_ = -1, u_origin_minus_eye_ = -1, u_sun_ = -1, u_ambient_ = -1, u_haze_ = -1,
-        u_haze_distance_ = -1;
 };
 
 }  // namespace svs::display

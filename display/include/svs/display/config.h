@@ -12,6 +12,7 @@
 
 #include "svs/core/result.h"
 #include "svs/display/camera.h"
+#include "svs/display/render_settings.h"
 
 namespace svs::display {
 
@@ -29,12 +30,6 @@ struct ViewConfig {
   double horizontal_fov_deg = 65.0;
 };
 
-struct SunConfig {
-  double azimuth_deg = 315.0;    // from north, clockwise (north-west: the cartographic light)
-  double elevation_deg = 35.0;
-  double ambient = 0.28;
-};
-
 struct RunConfig {
   double rate_hz = 30.0;
   std::int64_t frames = 150;
@@ -48,7 +43,7 @@ struct RunConfig {
 struct Config {
   TerrainConfig terrain;
   ViewConfig view;
-  SunConfig sun;
+  RenderSettings render;  // [sun] [shading] [colouring] [edges] [grid] [fog] [aerial] [dof] [volumetric] [passes]
   AircraftPose camera{46.42, 7.87, 12000.0, 60.0, -4.0, 0.0};  // above the demo terrain's 3200 m peaks
   RunConfig run;
   std::string render_output = "svs-render.png";  // `svs render` output image
@@ -56,7 +51,7 @@ struct Config {
 
 // One option: where it lives in TOML and on the command line, and how to parse it.
 struct ConfigField {
-  enum class Type { kNumber, kInteger, kString, kBoolean };
+  enum class Type { kNumber, kInteger, kString, kBoolean, kChoice, kColour, kStringList };
   std::string section;      // TOML table
   std::string key;          // TOML key
   std::string flag;         // CLI flag without dashes ("" = file only)

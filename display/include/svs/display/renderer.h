@@ -1,34 +1,45 @@
-// svs/display/renderer.h — draws one frame into an offscreen framebuffer:
-// sky, shaded terrain, then the 2D symbology overlay; presents it to a window
-// or reads it back for capture. Needs a current GLES 3.2 context (a Platform).
+// svs/display/renderer.h — the deferred renderer: a G-buffer pass (colour,
+// normal, eye-relative position and linear depth, layer id, horizon-map terms),
+// then post-processing passes in the configured order (shading, edges, grid,
+// aerial perspective, fog, depth of field, volumetric light), then the 2D
+// symbology overlay. Presents to a window or reads the frame back.
+// Needs a current GLES 3.2 context (a Platform). docs/rendering.md describes
+// each method.
 #pragma once
 
 #include <memory>
-
-#include <glm/vec3.hpp>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "svs/core/result.h"
 #include "svs/display/camera.h"
 #include "svs/display/capture.h"
 #include "svs/display/platform.h"
+#include "svs/display/render_settings.h"
 #include "svs/symbology/overlay.h"
+#include "svs/terrain/dem.h"
+#include "svs/terrain/geodesy.h"
 #include "svs/terrain/grid_mesh.h"
 
 namespace svs::display {
 
-struct Lighting {
-  double sun_azimuth_deg = 315.0;
-  double sun_elevation_deg = 35.0;
-  double ambient = 0.28;
-  glm::vec3 zenith_colour{0.20f, 0.38f, 0.72f};
-  glm::vec3 haze_colour{0.72f, 0.80f, 0.90f};
-  double haze_distance_m = 120000.0;
-};
-
 struct RenderStats {
   std::size_t triangles = 0;
   std::size_t overlay_segments = 0;
+  // With RenderSettings::profile_passes: milliseconds per pass (glFinish after each).
+  std::vector<std::pair<std::string, double>> pass_ms;
 };
+
+// A float read-back of one G-buffer quantity, for tests and tools.
+struct FloatImage {
+  int width = 0;
+  int height = 0;
+  std::vector<float> values;  // top row first, one value per pixel
+  float at(int x, int y) const { return values[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)]; }
+};
+
+enum class GBufferQuantity { kLayer, kLinearDepth, kDistance, kHeightAboveEye };
 
 class Renderer {
  public:
@@ -40,21 +51,25 @@ class Renderer {
   int width_px() const;
   int height_px() const;
 
-  // Replaces the terrain mesh (uploaded to GPU buffers).
-  Status set_terrain(const terrain::GridMesh& mesh);
-  void set_lighting(const Lighting& lighting);
+  // Replaces the terrain mesh. frame is the scene frame the mesh was built in;
+  // horizon_dem (may be null) is searched for horizon angles (AO, shadows).
+  Status set_terrain(const terrain::GridMesh& mesh, const terrain::LocalFrame& frame,
+                     const terrain::DemGrid* horizon_dem);
+  void set_settings(const RenderSettings& settings);
+  const RenderSettings& settings() const;
 
   // Draws the frame into the offscreen target. overlay may be null. Without
   // valid position and attitude the caller passes draw_terrain = false: a
   // certified SVS removes the synthetic terrain rather than draw it wrong.
-  Result<RenderStats> render(const Camera& camera, const symbology::Overlay* overlay,
-                             bool draw_terrain = true);
+  Result<RenderStats> render(const Camera& camera, const symbology::Overlay* overlay, bool draw_terrain = true);
   // Blocks until the GPU has finished (frame timing is taken after this).
   void finish();
   // Copies the frame to the window's default framebuffer and swaps; no-op headless.
   Status present();
   // Reads the finished frame back (top row first).
   Result<Image> read_frame();
+  // Reads a G-buffer quantity of the last frame.
+  Result<FloatImage> read_gbuffer(GBufferQuantity quantity);
 
  private:
   struct Impl;

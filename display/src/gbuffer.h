@@ -1,0 +1,41 @@
+// The G-buffer and the post-processing colour targets (layout in
+// shaders/common/gbuffer.glsl), plus the output framebuffer the frame ends in.
+#pragma once
+
+#include <array>
+
+#include "gl/gl_objects.h"
+
+namespace svs::display {
+
+enum GBufferTarget : int { kAlbedo = 0, kNormal, kPosition, kMaterial, kGeo, kGBufferTargets };
+
+class GBuffer {
+ public:
+  static Result<GBuffer> create(int width_px, int height_px);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  GLuint framebuffer() const { return fbo_.get(); }
+  GLuint texture(GBufferTarget t) const { return textures_[static_cast<std::size_t>(t)].get(); }
+
+  // Ping-pong colour targets for the post passes.
+  GLuint colour_texture(int i) const { return colour_[static_cast<std::size_t>(i)].get(); }
+  GLuint colour_framebuffer(int i) const { return colour_fbo_[static_cast<std::size_t>(i)].get(); }
+
+  // RGBA8 output (what is read back or blitted to a window).
+  GLuint output_framebuffer() const { return output_fbo_.get(); }
+
+ private:
+  int width_ = 0, height_ = 0;
+  gl::Framebuffer fbo_;
+  std::array<gl::Texture, kGBufferTargets> textures_;
+  gl::Renderbuffer depth_;
+  std::array<gl::Texture, 2> colour_;
+  std::array<gl::Framebuffer, 2> colour_fbo_;
+  gl::Framebuffer output_fbo_;
+  gl::Renderbuffer output_colour_;
+  gl::Renderbuffer output_depth_;
+};
+
+}  // namespace svs::display

@@ -1,0 +1,19 @@
+// Silhouettes, ridges/valleys and suggestive contours (shaders/edges.frag).
+#pragma once
+
+#include "passes/post_pass.h"
+
+namespace svs::display {
+
+class EdgePass final : public PostPass {
+ public:
+  static Result<std::unique_ptr<PostPass>> create();
+  const char* name() const override { return "edges"; }
+  bool enabled(const RenderSettings& settings) const override { return settings.edges.enabled; }
+
+ private:
+  using PostPass::PostPass;
+  void set_uniforms(const FrameContext& frame) override;
+};
+
+}  // namespace svs::display

@@ -1,0 +1,19 @@
+// Light shafts and shadows in the air (shaders/volumetric.frag).
+#pragma once
+
+#include "passes/post_pass.h"
+
+namespace svs::display {
+
+class VolumetricPass final : public PostPass {
+ public:
+  static Result<std::unique_ptr<PostPass>> create();
+  const char* name() const override { return "volumetric"; }
+  bool enabled(const RenderSettings& settings) const override { return settings.volumetric.enabled; }
+
+ private:
+  using PostPass::PostPass;
+  void set_uniforms(const FrameContext& frame) override;
+};
+
+}  // namespace svs::display

@@ -1,0 +1,71 @@
+#version 320 es
+// Aerial perspective and sky from precomputed single-scattering lookup tables
+// (display/src/atmosphere.cpp, in the spirit of Bruneton & Neyret 2008 and
+// Hillaire 2020): for the current eye altitude and sun, u_inscatter holds
+// Rayleigh in-scattering (rgb) and Mie (a) along a view ray of given elevation
+// and length, u_transmittance the ray's transmittance. The phase functions
+// depend on the angle to the sun and are applied here. Sky pixels use the
+// rays' full length to the top of the atmosphere (or the ground), so terrain
+// and sky match at the horizon.
+precision highp float;
+// Samplers default to lowp in GLSL ES; Mesa then fetches in 16 bits, which overflows metres.
+precision highp sampler2D;
+
+#include "common/gbuffer.glsl"
+
+in vec2 v_uv;
+uniform sampler2D u_colour;
+uniform sampler2D u_inscatter;      // x: elevation, y: distance (LUT parameterisation)
+uniform sampler2D u_transmittance;
+uniform sampler2D u_sky;            // x: elevation, single row: ray to the atmosphere's end
+uniform int u_layers;
+uniform mat4 u_inverse_view_projection;
+uniform vec3 u_sun_direction;
+uniform float u_sun_intensity;
+uniform float u_exposure;
+uniform float u_max_distance_m;
+uniform float u_mie_g;
+
+layout(location = 0) out vec4 o_colour;
+
+const float kPi = 3.14159265359;
+
+float elevation_coord(float sin_elev) {   // must match atmosphere.cpp
+  return 0.5 + 0.5 * sign(sin_elev) * sqrt(abs(sin_elev));
+}
+float distance_coord(float d) { return sqrt(clamp(d / u_max_distance_m, 0.0, 1.0)); }
+
+vec3 scattered(vec4 s, float mu) {
+  float rayleigh_phase = 3.0 / (16.0 * kPi) * (1.0 + mu * mu);
+  float g = u_mie_g;
+  float mie_phase = 3.0 / (8.0 * kPi) * ((1.0 - g * g) * (1.0 + mu * mu)) /
+                    ((2.0 + g * g) * pow(1.0 + g * g - 2.0 * g * mu, 1.5));
+  return u_sun_intensity * (s.rgb * rayleigh_phase + vec3(s.a) * mie_phase);
+}
+
+vec3 tone(vec3 radiance) { return 1.0 - exp(-u_exposure * radiance); }
+
+void main() {
+  vec3 base = texture(u_colour, v_uv).rgb;
+  float layer = layer_at(v_uv);
+  if (!layer_enabled(layer, u_layers)) {
+    o_colour = vec4(base, 1.0);
+    return;
+  }
+  vec4 far_point = u_inverse_view_projection * vec4(v_uv * 2.0 - 1.0, 1.0, 1.0);
+  vec3 ray = normalize(far_point.xyz / far_point.w);
+  float mu = dot(ray, u_sun_direction);
+  float e = elevation_coord(ray.z);
+  if (layer == kLayerSky) {
+    vec3 sky = tone(scattered(texture(u_sky, vec2(e, 0.5)), mu));
+    // The sun's disc (0.53°), limb-darkened a little.
+    float disc = smoothstep(0.99996, 0.99999, mu);
+    o_colour = vec4(sky + vec3(disc), 1.0);
+    return;
+  }
+  float d = length(texture(u_position, v_uv).xyz);
+  vec2 lut = vec2(e, distance_coord(d));
+  vec3 transmittance = texture(u_transmittance, lut).rgb;
+  vec3 inscatter = tone(scattered(texture(u_inscatter, lut), mu));
+  o_colour = vec4(base * transmittance + inscatter, 1.0);
+}

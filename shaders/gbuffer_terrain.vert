@@ -1,0 +1,36 @@
+#version 320 es
+// G-buffer pass, terrain. Vertices are ENU metres relative to their mesh
+// origin; the CPU sends (mesh origin - eye) computed in double, so positions
+// reach the GPU relative to the eye and float precision is spent where the
+// viewer is.
+precision highp float;
+
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in float a_height_m;
+layout(location = 3) in float a_void;
+layout(location = 4) in vec2 a_geo_deg;      // lat/lon offset from the scene origin
+layout(location = 5) in vec4 a_horizon_0;    // sin(horizon) N, NE, E, SE
+layout(location = 6) in vec4 a_horizon_1;    // sin(horizon) S, SW, W, NW
+
+uniform mat4 u_view_projection;   // rotation-only view (eye at origin) * projection
+uniform vec3 u_origin_minus_eye;  // metres, scene ENU
+
+out vec3 v_normal;
+out float v_height_m;
+out float v_void;
+out vec3 v_eye_relative;
+out vec2 v_geo_deg;
+out vec4 v_horizon_0;
+out vec4 v_horizon_1;
+
+void main() {
+  v_eye_relative = a_position + u_origin_minus_eye;
+  v_normal = a_normal;
+  v_height_m = a_height_m;
+  v_void = a_void;
+  v_geo_deg = a_geo_deg;
+  v_horizon_0 = a_horizon_0;
+  v_horizon_1 = a_horizon_1;
+  gl_Position = u_view_projection * vec4(v_eye_relative, 1.0);
+}
