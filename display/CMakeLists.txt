@@ -9,6 +9,7 @@ add_library(svs_display
   src/capture.cpp
   src/config.cpp
   src/renderer.cpp
+  src/gallery.cpp
   src/gbuffer.cpp
   src/atmosphere.cpp
   src/terrain_vertices.cpp
@@ -21,7 +22,8 @@ add_library(svs_display
   src/passes/aerial_pass.cpp
   src/passes/dof_pass.cpp
   src/passes/volumetric_pass.cpp
-  src/passes/overlay_pass.cpp)
+  src/passes/overlay_pass.cpp
+  src/passes/terrain_lod_pass.cpp)
 add_library(svs::display ALIAS svs_display)
 target_include_directories(svs_display PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_link_libraries(svs_display

@@ -46,7 +46,7 @@ vec3 scattered(vec4 s, float mu) {
 vec3 tone(vec3 radiance) { return 1.0 - exp(-u_exposure * radiance); }
 
 void main() {
-  vec3 base = texture(u_colour, v_uv).rgb;
+  vec3 base = texelFetch(u_colour, ivec2(gl_FragCoord.xy), 0).rgb;
   float layer = layer_at(v_uv);
   if (!layer_enabled(layer, u_layers)) {
     o_colour = vec4(base, 1.0);

@@ -25,14 +25,14 @@ const vec2 kDisc[16] = vec2[16](
     vec2(-0.242, 0.997), vec2(-0.814, 0.914), vec2(0.200, 0.786), vec2(0.144, -0.141));
 
 float coc_px(vec2 uv) {
-  float d = is_surface(layer_at(uv)) ? texture(u_position, uv).w : 1.0e7;
+  float d = min(texture(u_position, uv).w, 1.0e7);  // sky: kSkyDepth, far out of focus
   float off = max(abs(d - u_focus_m) - u_range_m, 0.0);
   return u_max_blur_px * clamp(off / max(u_focus_m, 1.0), 0.0, 1.0);
 }
 
 void main() {
   float coc = coc_px(v_uv);
-  vec3 sum = texture(u_colour, v_uv).rgb;
+  vec3 sum = texelFetch(u_colour, ivec2(gl_FragCoord.xy), 0).rgb;
   float weight = 1.0;
   if (coc > 0.5) {
     for (int i = 0; i < 16; ++i) {

@@ -35,12 +35,12 @@ uniform float u_fade_distance_m;
 
 layout(location = 0) out vec4 o_colour;
 
-float depth_at(vec2 uv) {
-  return is_surface(layer_at(uv)) ? texture(u_position, uv).w : 1.0e9;  // sky: infinitely far
-}
+// Sky pixels hold kSkyDepth (the renderer clears the position target so):
+// one fetch answers both "how far" and "is it surface".
+float depth_at(vec2 uv) { return texture(u_position, uv).w; }
 
 void main() {
-  vec3 base = texture(u_colour, v_uv).rgb;
+  vec3 base = texelFetch(u_colour, ivec2(gl_FragCoord.xy), 0).rgb;
   float layer = layer_at(v_uv);
   float centre_depth = depth_at(v_uv);
   vec3 colour = base;
@@ -73,9 +73,9 @@ void main() {
       for (int axis = 0; axis < 2; ++axis) {
         vec2 d = (axis == 0 ? vec2(u_texel.x, 0.0) : vec2(0.0, u_texel.y)) * w;
         vec4 np = texture(u_normal, v_uv + d), nm = texture(u_normal, v_uv - d);
-        vec3 pp = texture(u_position, v_uv + d).xyz, pm = texture(u_position, v_uv - d).xyz;
-        if (is_surface(layer_at(v_uv + d)) && is_surface(layer_at(v_uv - d))) {
-          vec3 dp = pp - pm;
+        vec4 pp = texture(u_position, v_uv + d), pm = texture(u_position, v_uv - d);
+        if (pp.w < kSkyDepth && pm.w < kSkyDepth) {
+          vec3 dp = pp.xyz - pm.xyz;
           curvature += dot(np.xyz - nm.xyz, dp) / max(length(dp), 1e-3);
         }
       }
@@ -92,7 +92,8 @@ void main() {
         for (int x = -1; x <= 1; ++x) {
           if (x == 0 && y == 0) continue;
           vec2 uv = v_uv + vec2(x, y) * u_texel * u_contour_width_px;
-          if (is_surface(layer_at(uv))) lowest = min(lowest, texture(u_normal, uv).w);
+          vec4 nb = texture(u_normal, uv);
+          if (dot(nb.xyz, nb.xyz) > 0.25) lowest = min(lowest, nb.w);  // sky normals are cleared to 0
         }
       }
       if (ndotv < u_contour_threshold && ndotv <= lowest + 0.002) {

@@ -19,7 +19,7 @@ uniform mat4 u_inverse_view_projection;
 layout(location = 0) out vec4 o_colour;
 
 void main() {
-  vec3 base = texture(u_colour, v_uv).rgb;
+  vec3 base = texelFetch(u_colour, ivec2(gl_FragCoord.xy), 0).rgb;
   float layer = layer_at(v_uv);
   if (!layer_enabled(layer, u_layers)) {
     o_colour = vec4(base, 1.0);

@@ -24,7 +24,7 @@ uniform float u_fade_distance_m;
 layout(location = 0) out vec4 o_colour;
 
 void main() {
-  vec3 base = texture(u_colour, v_uv).rgb;
+  vec3 base = texelFetch(u_colour, ivec2(gl_FragCoord.xy), 0).rgb;
   float layer = layer_at(v_uv);
   vec4 position = texture(u_position, v_uv);
   // Grid coordinates in units of the spacing (offsets keep the floats small).

@@ -22,7 +22,7 @@ uniform vec3 u_light_colour;
 layout(location = 0) out vec4 o_colour;
 
 void main() {
-  vec3 base = texture(u_colour, v_uv).rgb;
+  vec3 base = texelFetch(u_colour, ivec2(gl_FragCoord.xy), 0).rgb;
   if (!u_sun_in_front) {
     o_colour = vec4(base, 1.0);
     return;
@@ -36,7 +36,7 @@ void main() {
     if (i >= u_samples) break;
     uv += step_uv;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) break;
-    float sky = layer_at(uv) == kLayerSky ? 1.0 : 0.0;
+    float sky = texture(u_position, uv).w >= kSkyDepth ? 1.0 : 0.0;
     illumination += sky * weight;
     total += weight;
     weight *= u_decay;

@@ -8,6 +8,9 @@
 
 namespace svs::display {
 
+// Linear depth of pixels where nothing was drawn (kSkyDepth in shaders/common/gbuffer.glsl).
+inline constexpr float kSkyDepth = 1.0e9f;
+
 enum GBufferTarget : int { kAlbedo = 0, kNormal, kPosition, kMaterial, kGeo, kGBufferTargets };
 
 class GBuffer {

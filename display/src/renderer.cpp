@@ -167,6 +167,8 @@ Result<RenderStats> Renderer::render(const Camera& camera, const symbology::Over
   glViewport(0, 0, g.width(), g.height());
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const GLfloat sky_position[4] = {0.0f, 0.0f, 0.0f, kSkyDepth};  // shaders/common/gbuffer.glsl
+  glClearBufferfv(GL_COLOR, kPosition, sky_position);
   if (draw_terrain) stats.triangles = m.terrain->draw(camera, settings, frame.sun_direction, eye_height_m);
   lap("gbuffer");
 

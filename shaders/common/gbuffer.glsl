@@ -2,6 +2,7 @@
 //   u_albedo   RGBA8   rgb albedo (colouring applied), a = layer id / 255
 //   u_normal   RGBA16F xyz unit normal (scene ENU), w = n·v (towards the eye)
 //   u_position RGBA32F xyz position relative to the eye (scene ENU, metres), w = linear view depth
+//                      (kSkyDepth where nothing was drawn)
 //   u_material RGBA8   r = ambient occlusion, g = sun visibility, b = void flag, a = 1 on geometry
 //   u_geo      RG32F   latitude / longitude offset from the scene origin, degrees
 uniform sampler2D u_albedo;
@@ -9,6 +10,9 @@ uniform sampler2D u_normal;
 uniform sampler2D u_position;
 uniform sampler2D u_material;
 uniform sampler2D u_geo;
+
+// Linear depth the renderer clears the position target to: sky is "infinitely" far.
+const float kSkyDepth = 1.0e9;
 
 const float kLayerSky = 0.0;
 const float kLayerTerrain = 1.0;

@@ -10,6 +10,7 @@
 #include "svs/datalink/state_store.h"
 #include "svs/display/camera.h"
 #include "svs/display/frame_clock.h"
+#include "svs/display/gallery.h"
 #include "svs/display/renderer.h"
 #include "svs/sim/scripted_flight.h"
 #include "svs/symbology/attitude.h"
@@ -80,6 +81,34 @@ int command_render(const display::Config& cfg) {
   std::printf("svs render: %s (%lldx%lld, %zu triangles, stride %d, DEM %s)\n", cfg.render_output.c_str(),
               static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
               stats->triangles, scene->mesh.stride, scene->dem.source.c_str());
+  return 0;
+}
+
+int command_gallery(const display::Config& cfg, const std::string& out_dir) {
+  auto scene = load_scene(cfg);
+  if (!scene) return fail(scene.error());
+  auto session = open_session(cfg, /*window=*/false);
+  if (!session) return fail(session.error());
+  auto& renderer = *session->renderer;
+  if (Status s = renderer.set_terrain(scene->mesh, *scene->frame, &scene->dem); !s) return fail(s.error());
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) return fail(make_error(ErrorCode::kIo, "cannot create " + out_dir + ": " + ec.message()));
+  for (const auto& entry : display::gallery_entries(cfg.camera, cfg.render)) {
+    display::Config entry_cfg = cfg;
+    entry_cfg.camera = entry.pose;
+    const display::Camera camera = make_camera(*scene, entry_cfg);
+    const symbology::Overlay overlay = attitude_overlay(camera, true);
+    renderer.set_settings(entry.settings);
+    auto stats = renderer.render(camera, &overlay);
+    if (!stats) return fail(stats.error());
+    renderer.finish();
+    auto image = renderer.read_frame();
+    if (!image) return fail(image.error());
+    const std::string path = (std::filesystem::path(out_dir) / (entry.name + ".png")).string();
+    if (Status s = display::write_image(path, *image); !s) return fail(s.error());
+    std::printf("svs gallery: %-40s %s\n", path.c_str(), entry.description.c_str());
+  }
   return 0;
 }
 

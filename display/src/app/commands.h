@@ -1,11 +1,14 @@
 // The svs program's commands; each returns a process exit code.
 #pragma once
 
+#include <string>
+
 #include "svs/display/config.h"
 
 namespace svs::app {
 
 int command_render(const display::Config& cfg);  // one frame -> cfg.render_output
 int command_run(const display::Config& cfg);     // fixed-rate loop, captures + timing JSON
+int command_gallery(const display::Config& cfg, const std::string& out_dir);  // one PNG per method
 
 }  // namespace svs::app

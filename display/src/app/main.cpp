@@ -3,6 +3,7 @@
 //   svs                     built-in demo: scripted flight over procedural terrain
 //   svs render [options]    one frame to a PNG
 //   svs run [options]       fixed-rate loop (headless or --window)
+//   svs gallery [options]   one PNG per rendering method (docs/rendering.md)
 //   svs config [options]    print the effective configuration as TOML
 #include <cstdio>
 #include <map>
@@ -85,6 +86,12 @@ int main(int argc, char** argv) {
   run->add_flag("--window", run_opts.window, "draw into an X11 window (DISPLAY)");
   run->add_flag("--hold", run_opts.hold, "hold the camera pose instead of flying the scripted path");
 
+  CLI::App* gallery = app.add_subcommand("gallery", "render every rendering method's gallery image into a folder");
+  CommonOptions gallery_opts;
+  add_common(gallery, gallery_opts);
+  std::string gallery_dir = "gallery";
+  gallery->add_option("--out", gallery_dir, "output folder (created)");
+
   CLI::App* config = app.add_subcommand("config", "print the effective configuration as TOML");
   add_common(config, config_opts);
 
@@ -99,6 +106,10 @@ int main(int argc, char** argv) {
   if (run->parsed()) {
     if (!build_config(run_opts, cfg, run)) return 2;
     return svs::app::command_run(cfg);
+  }
+  if (gallery->parsed()) {
+    if (!build_config(gallery_opts, cfg, gallery)) return 2;
+    return svs::app::command_gallery(cfg, gallery_dir);
   }
   if (config->parsed()) {
     if (!build_config(config_opts, cfg, config)) return 2;

@@ -49,12 +49,12 @@ struct EdgeSettings {
   Rgb silhouette_colour{0.05f, 0.05f, 0.08f};
   double silhouette_width_px = 1.0;
   bool ridges = true;                  // ridges and valleys from normal variation
-  double ridge_threshold = 0.35;
+  double ridge_threshold = 0.12;
   Rgb ridge_colour{0.95f, 0.95f, 0.9f};
   Rgb valley_colour{0.10f, 0.12f, 0.25f};
   double ridge_width_px = 1.0;
   bool suggestive_contours = false;
-  double contour_threshold = 0.08;     // n·v below this, decreasing away from the viewer
+  double contour_threshold = 0.3;      // n·v below this at a local minimum of n·v
   Rgb contour_colour{0.15f, 0.12f, 0.10f};
   double contour_width_px = 1.0;
   double opacity = 0.75;

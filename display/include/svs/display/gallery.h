@@ -1,0 +1,27 @@
+// svs/display/gallery.h — the rendering gallery: one entry per method and
+// combination, the same view each time (like the TEDAVIS paper's figures).
+// `svs gallery` writes them as PNGs; the golden-image and method-effect tests
+// render the same entries.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "svs/display/camera.h"
+#include "svs/display/render_settings.h"
+
+namespace svs::display {
+
+struct GalleryEntry {
+  std::string name;         // file stem, e.g. "illumination_local"
+  std::string description;  // one line for docs/rendering.md
+  RenderSettings settings;
+  AircraftPose pose;
+};
+
+// base: the view every entry starts from (pose, sun) — entries change only
+// what their method needs (a low sun for shadows, a sun ahead for light shafts,
+// a lower altitude for relative-altitude colouring).
+std::vector<GalleryEntry> gallery_entries(const AircraftPose& base_pose, const RenderSettings& base_settings);
+
+}  // namespace svs::display

@@ -1,0 +1,105 @@
+// Cost of every render pass at 1024x768 on this machine: the Kauai view with
+// every method on (shading + AO + shadows, all edges, grid, aerial perspective,
+// fog, DOF, volumetric light), each pass timed with glFinish around it
+// (RenderSettings::profile_passes), then the whole frame without profiling.
+// Prints medians over the frames. Run: ./build/release/tests/bench/bench_passes [frames]
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "svs/core/clock.h"
+#include "svs/display/camera.h"
+#include "svs/display/frame_clock.h"
+#include "svs/display/platform.h"
+#include "svs/display/renderer.h"
+#include "svs/symbology/attitude.h"
+#include "svs/terrain/dem_readers.h"
+#include "svs/terrain/grid_mesh.h"
+#include "svs/terrain/procedural.h"
+
+using namespace svs;
+
+int main(int argc, char** argv) {
+  const int frames = argc > 1 ? std::max(5, std::atoi(argv[1])) : 60;
+  auto platform = display::create_headless_platform();
+  if (!platform) {
+    std::fprintf(stderr, "%s\n", platform.error().message.c_str());
+    return 1;
+  }
+  auto renderer = display::Renderer::create(**platform, 1024, 768);
+  if (!renderer) {
+    std::fprintf(stderr, "%s\n", renderer.error().message.c_str());
+    return 1;
+  }
+  display::AircraftPose pose{22.10, -159.60, 6000.0, 90.0, -5.0, 0.0};
+  terrain::DemGrid dem;
+  const std::string hgt = std::string(SVS_SHARED_DATA_DIR) + "/dem/N22W160.hgt";
+  if (std::filesystem::exists(hgt)) {
+    dem = std::move(*terrain::read_hgt(hgt));
+  } else {
+    std::printf("shared data absent: the procedural terrain instead of Kauai\n");
+    dem = terrain::make_procedural_terrain({});
+    pose = {46.42, 7.87, 12000.0, 60.0, -4.0, 0.0};
+  }
+  const terrain::LocalFrame frame(terrain::Geodetic{pose.lat_deg, pose.lon_deg, 0.0});
+  terrain::GridMeshOptions options;
+  options.center_lat_deg = pose.lat_deg;
+  options.center_lon_deg = pose.lon_deg;
+  auto mesh = terrain::build_grid_mesh(dem, frame, options);
+  if (!mesh || !(*renderer)->set_terrain(*mesh, frame, &dem)) return 1;
+
+  display::RenderSettings settings;
+  settings.edges.suggestive_contours = true;
+  settings.fog.enabled = true;
+  settings.dof.enabled = true;
+  settings.volumetric.enabled = true;
+  settings.shading.sun_azimuth_deg = 100.0;  // ahead, so volumetric light does its full work
+  settings.shading.sun_elevation_deg = 12.0;
+  display::Camera camera(frame, nullptr);
+  camera.set_viewport(1024, 768);
+  camera.set_pose(pose);
+  symbology::AttitudeView view;
+  view.pitch_deg = pose.pitch_deg;
+  view.pixels_per_radian = camera.pixels_per_radian();
+  const auto overlay = symbology::make_attitude_overlay(view);
+
+  std::map<std::string, std::vector<double>> per_pass;
+  std::vector<std::string> order;
+  settings.profile_passes = true;
+  (*renderer)->set_settings(settings);
+  for (int i = 0; i < frames + 2; ++i) {
+    auto stats = (*renderer)->render(camera, &overlay);
+    if (!stats) return 1;
+    if (i < 2) continue;  // warm-up
+    for (const auto& [name, ms] : stats->pass_ms) {
+      if (per_pass[name].empty()) order.push_back(name);
+      per_pass[name].push_back(ms);
+    }
+  }
+  settings.profile_passes = false;
+  (*renderer)->set_settings(settings);
+  std::vector<double> total;
+  for (int i = 0; i < frames + 2; ++i) {
+    const TimePoint t0 = Clock::now();
+    auto stats = (*renderer)->render(camera, &overlay);
+    (*renderer)->finish();
+    if (i >= 2) total.push_back(seconds_between(t0, Clock::now()) * 1000.0);
+  }
+  std::printf("render passes at 1024x768, %zu terrain triangles, median of %d frames (%s)\n",
+              mesh->triangle_count(), frames, (*platform)->gl_description().c_str());
+  std::printf("%-18s %10s %10s\n", "pass", "p50 ms", "p90 ms");
+  double sum = 0.0;
+  for (const auto& name : order) {
+    const double p50 = display::percentile(per_pass[name], 50.0);
+    sum += p50;
+    std::printf("%-18s %10.2f %10.2f\n", name.c_str(), p50, display::percentile(per_pass[name], 90.0));
+  }
+  std::printf("%-18s %10.2f\n", "sum of passes", sum);
+  std::printf("%-18s %10.2f %10.2f   (whole frame, no per-pass glFinish; budget at 30 Hz: 33.33 ms)\n",
+              "frame", display::percentile(total, 50.0), display::percentile(total, 90.0));
+  return 0;
+}
