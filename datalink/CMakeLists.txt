@@ -1,5 +1,18 @@
-add_library(svs_datalink src/state_store.cpp)
+find_package(Threads REQUIRED)
+
+add_library(svs_datalink
+  src/values.cpp
+  src/state_store.cpp
+  src/gdl90.cpp
+  src/canaerospace.cpp
+  src/canfix.cpp
+  src/xplane.cpp
+  src/flightgear.cpp
+  src/weather.cpp
+  src/fisb.cpp
+  src/candump.cpp
+  src/ingest.cpp
+  src/transport.cpp)
 add_library(svs::datalink ALIAS svs_datalink)
 target_include_directories(svs_datalink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-find_package(Threads REQUIRED)
 target_link_libraries(svs_datalink PUBLIC svs::core Threads::Threads PRIVATE svs_warnings)

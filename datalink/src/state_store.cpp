@@ -1,5 +1,9 @@
 #include "svs/datalink/state_store.h"
 
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
 namespace svs::datalink {
 
 const char* to_string(Quality q) {
@@ -8,58 +12,258 @@ const char* to_string(Quality q) {
     case Quality::kStale: return "stale";
     case Quality::kInvalid: return "invalid";
     case Quality::kFailed: return "failed";
-    case Quality::kNeverReceived: return "never received";
+    case Quality::kNeverReceived: return "never_received";
   }
   return "unknown";
+}
+
+const char* to_string(Selection s) {
+  switch (s) {
+    case Selection::kNone: return "none";
+    case Selection::kOnlySource: return "only_source";
+    case Selection::kHighestPriority: return "highest_priority";
+    case Selection::kFallback: return "fallback";
+    case Selection::kBestOfInvalid: return "best_of_invalid";
+  }
+  return "unknown";
+}
+
+StateStore::StateStore(FreshnessLimits limits) : limits_(limits) {
+  sources_.push_back(Source{SourceConfig{"local", 0, 0.0}, {}, std::nullopt});
+}
+
+SourceId StateStore::add_source(SourceConfig config) {
+  std::lock_guard lock(mutex_);
+  assert(sources_.size() < kMaxSources && "too many datalink sources");
+  sources_.push_back(Source{std::move(config), {}, std::nullopt});
+  return static_cast<SourceId>(sources_.size() - 1);
+}
+
+std::optional<SourceId> StateStore::find_source(const std::string& name) const {
+  std::lock_guard lock(mutex_);
+  for (std::size_t i = 0; i < sources_.size(); ++i) {
+    if (sources_[i].config.name == name) return static_cast<SourceId>(i);
+  }
+  return std::nullopt;
+}
+
+double StateStore::freshness_limit_s(ValueId id, SourceId source) const {
+  if (const auto& l = limits_.limit_s[index_of(id)]) return *l;
+  double period = value_info(id).expected_period_s;
+  if (source < sources_.size() && sources_[source].config.expected_period_s > 0.0) {
+    period = sources_[source].config.expected_period_s;
+  }
+  return 2.0 * period;
+}
+
+void StateStore::store_sample(SourceId source, const Sample& s, TimePoint receive_time) {
+  assert(source < sources_.size());
+  Slot& slot = slots_[index_of(s.id)][source];
+  slot.present = true;
+  slot.value = s.value;
+  slot.quality = s.quality;
+  slot.receive_time = receive_time;
+  slot.source_time = s.source_time;
+}
+
+void StateStore::publish(SourceId source, std::span<const Sample> samples, TimePoint receive_time) {
+  std::lock_guard lock(mutex_);
+  for (const Sample& s : samples) store_sample(source, s, receive_time);
+  sources_[source].last_receive = receive_time;
+}
+
+void StateStore::publish_position(const Position& p, TimePoint source_time, TimePoint receive_time,
+                                  Quality quality) {
+  const Sample s[] = {{ValueId::kLatitude, p.lat_deg, quality, source_time},
+                      {ValueId::kLongitude, p.lon_deg, quality, source_time},
+                      {ValueId::kAltitudeMsl, p.altitude_ft_msl, quality, source_time}};
+  publish(0, s, receive_time);
+}
+
+void StateStore::publish_attitude(const Attitude& a, TimePoint source_time, TimePoint receive_time,
+                                  Quality quality) {
+  const Sample s[] = {{ValueId::kHeading, a.heading_deg, quality, source_time},
+                      {ValueId::kPitch, a.pitch_deg, quality, source_time},
+                      {ValueId::kRoll, a.roll_deg, quality, source_time}};
+  publish(0, s, receive_time);
+}
+
+void StateStore::publish_ground_speed(double kt, TimePoint source_time, TimePoint receive_time, Quality quality) {
+  const Sample s[] = {{ValueId::kGroundSpeed, kt, quality, source_time}};
+  publish(0, s, receive_time);
+}
+
+void StateStore::publish_traffic(SourceId source, const Gdl90Traffic& t, TimePoint receive_time) {
+  std::lock_guard lock(mutex_);
+  auto it = traffic_.find(t.address);
+  if (it == traffic_.end() && traffic_.size() >= kMaxTraffic) {
+    // Full: replace the oldest target.
+    auto oldest = std::min_element(traffic_.begin(), traffic_.end(), [](const auto& a, const auto& b) {
+      return a.second.receive_time < b.second.receive_time;
+    });
+    traffic_.erase(oldest);
+  }
+  traffic_[t.address] = TrafficSlot{t, source, receive_time};
+  sources_[source].last_receive = receive_time;
+}
+
+void StateStore::publish_weather_grid(SourceId source, std::shared_ptr<const WeatherGrid> grid,
+                                      TimePoint receive_time) {
+  std::lock_guard lock(mutex_);
+  weather_grid_ = std::move(grid);
+  sources_[source].last_receive = receive_time;
+}
+
+void StateStore::publish_hazards(SourceId source, std::shared_ptr<const HazardSet> hazards, TimePoint receive_time) {
+  std::lock_guard lock(mutex_);
+  hazards_ = std::move(hazards);
+  sources_[source].last_receive = receive_time;
+}
+
+void StateStore::publish_nexrad(SourceId source, std::span<const NexradBlock> blocks, TimePoint receive_time) {
+  if (blocks.empty()) return;
+  // Copy-on-write outside the lock: snapshots keep sharing the old map.
+  std::shared_ptr<const std::map<std::uint32_t, NexradBlock>> current;
+  {
+    std::lock_guard lock(mutex_);
+    current = nexrad_;
+  }
+  auto next = current ? std::make_shared<std::map<std::uint32_t, NexradBlock>>(*current)
+                      : std::make_shared<std::map<std::uint32_t, NexradBlock>>();
+  for (const NexradBlock& b : blocks) {
+    if (next->size() >= kMaxNexradBlocks && next->find(b.key()) == next->end()) continue;
+    (*next)[b.key()] = b;
+  }
+  std::lock_guard lock(mutex_);
+  nexrad_ = std::move(next);  // only the decode thread publishes NEXRAD, so no lost update
+  sources_[source].last_receive = receive_time;
+}
+
+void StateStore::count_message(SourceId source, TimePoint receive_time) {
+  std::lock_guard lock(mutex_);
+  sources_[source].counters.messages++;
+  sources_[source].last_receive = receive_time;
+}
+
+void StateStore::count_error(SourceId source, DecodeError kind) {
+  std::lock_guard lock(mutex_);
+  auto& c = sources_[source].counters;
+  c.decode_errors++;
+  c.errors_by_kind[static_cast<std::size_t>(kind)]++;
+}
+
+void StateStore::count_drops(SourceId source, std::uint64_t n) {
+  std::lock_guard lock(mutex_);
+  sources_[source].counters.drops += n;
+}
+
+void StateStore::count_sequence(SourceId source, std::uint64_t gaps, std::uint64_t repeats) {
+  std::lock_guard lock(mutex_);
+  sources_[source].counters.sequence_gaps += gaps;
+  sources_[source].counters.sequence_repeats += repeats;
 }
 
 namespace {
 
 template <typename T>
-void store(Timed<T>& slot, const T& value, TimePoint source_time, TimePoint receive_time, Quality q) {
-  slot.value = value;
-  slot.source_time = source_time;
-  slot.receive_time = receive_time;
-  slot.quality = q;
-}
-
-template <typename T>
-void age(Timed<T>& slot, TimePoint now, double limit_s) {
-  if (slot.quality == Quality::kValid && seconds_between(slot.receive_time, now) > limit_s) {
-    slot.quality = Quality::kStale;
+void combine(Timed<T>& out, const ValueSnapshot& v, bool first) {
+  if (first || severity(v.quality) > severity(out.quality)) out.quality = v.quality;
+  if (first || v.receive_time < out.receive_time) {
+    out.receive_time = v.receive_time;
+    out.source_time = v.source_time.value_or(v.receive_time);
   }
+  if (first || v.age_s > out.age_s) out.age_s = v.age_s;
 }
 
 }  // namespace
 
-void StateStore::publish_position(const Position& p, TimePoint source_time, TimePoint receive_time,
-                                  Quality quality) {
-  std::lock_guard lock(mutex_);
-  store(state_.position, p, source_time, receive_time, quality);
-}
-
-void StateStore::publish_attitude(const Attitude& a, TimePoint source_time, TimePoint receive_time,
-                                  Quality quality) {
-  std::lock_guard lock(mutex_);
-  store(state_.attitude, a, source_time, receive_time, quality);
-}
-
-void StateStore::publish_ground_speed(double kt, TimePoint source_time, TimePoint receive_time,
-                                      Quality quality) {
-  std::lock_guard lock(mutex_);
-  store(state_.ground_speed_kt, kt, source_time, receive_time, quality);
-}
-
-OwnshipSnapshot StateStore::snapshot(TimePoint now) const {
-  OwnshipSnapshot s;
+StateSnapshot StateStore::snapshot(TimePoint now) const {
+  StateSnapshot s;
+  s.taken_at = now;
   {
     std::lock_guard lock(mutex_);
-    s = state_;
+    for (std::size_t v = 0; v < kValueCount; ++v) {
+      ValueSnapshot& out = s.values[v];
+      const ValueId id = value_at(v);
+      std::optional<SourceId> best_valid, best_any, top;
+      std::uint8_t candidates = 0;
+      auto effective = [&](SourceId src) {
+        const Slot& slot = slots_[v][src];
+        if (slot.quality == Quality::kValid && seconds_between(slot.receive_time, now) > freshness_limit_s(id, src)) {
+          return Quality::kStale;
+        }
+        return slot.quality;
+      };
+      auto better = [&](SourceId a, std::optional<SourceId> b) {
+        if (!b) return true;
+        const int pa = sources_[a].config.priority, pb = sources_[*b].config.priority;
+        if (pa != pb) return pa > pb;
+        return slots_[v][a].receive_time > slots_[v][*b].receive_time;
+      };
+      for (std::size_t src = 0; src < sources_.size(); ++src) {
+        const SourceId sid = static_cast<SourceId>(src);
+        if (!slots_[v][src].present) continue;
+        ++candidates;
+        if (better(sid, top)) top = sid;
+        if (effective(sid) == Quality::kValid && better(sid, best_valid)) best_valid = sid;
+      }
+      best_any = top;
+      out.candidates = candidates;
+      if (!best_any) continue;  // never received
+      const SourceId chosen = best_valid ? *best_valid : *best_any;
+      if (candidates == 1) {
+        out.selection = best_valid ? Selection::kOnlySource : Selection::kBestOfInvalid;
+      } else if (!best_valid) {
+        out.selection = Selection::kBestOfInvalid;
+      } else {
+        out.selection = (*best_valid == *top) ? Selection::kHighestPriority : Selection::kFallback;
+      }
+      const Slot& slot = slots_[v][chosen];
+      out.value = slot.value;
+      out.quality = effective(chosen);
+      out.source = chosen;
+      out.receive_time = slot.receive_time;
+      out.source_time = slot.source_time;
+      out.age_s = seconds_between(slot.receive_time, now);
+      out.freshness_limit_s = freshness_limit_s(id, chosen);
+      if (last_choice_[v] && *last_choice_[v] != chosen) switches_[v]++;
+      last_choice_[v] = chosen;
+      out.source_switches = switches_[v];
+    }
+    s.sources.reserve(sources_.size());
+    for (const Source& src : sources_) {
+      s.sources.push_back(SourceSnapshot{src.config.name, src.config.priority, src.counters, src.last_receive});
+    }
+    s.traffic.reserve(traffic_.size());
+    for (const auto& [addr, t] : traffic_) {
+      s.traffic.push_back(TrafficSnapshot{t.report, t.source, seconds_between(t.receive_time, now)});
+    }
+    s.weather_grid = weather_grid_;
+    s.hazards = hazards_;
+    s.nexrad = nexrad_;
   }
-  s.taken_at = now;
-  age(s.position, now, limits_.position_s);
-  age(s.attitude, now, limits_.attitude_s);
-  age(s.ground_speed_kt, now, limits_.ground_speed_s);
+
+  const ValueSnapshot& lat = s[ValueId::kLatitude];
+  const ValueSnapshot& lon = s[ValueId::kLongitude];
+  const ValueSnapshot& alt = s[ValueId::kAltitudeMsl].quality == Quality::kNeverReceived
+                                 ? s[ValueId::kPressureAltitude]
+                                 : s[ValueId::kAltitudeMsl];
+  s.position.value = {lat.value, lon.value, alt.value};
+  combine(s.position, lat, true);
+  combine(s.position, lon, false);
+  combine(s.position, alt, false);
+
+  const ValueSnapshot& hdg = s[ValueId::kHeading];
+  const ValueSnapshot& pitch = s[ValueId::kPitch];
+  const ValueSnapshot& roll = s[ValueId::kRoll];
+  s.attitude.value = {hdg.value, pitch.value, roll.value};
+  combine(s.attitude, hdg, true);
+  combine(s.attitude, pitch, false);
+  combine(s.attitude, roll, false);
+
+  const ValueSnapshot& gs = s[ValueId::kGroundSpeed];
+  s.ground_speed_kt.value = gs.value;
+  combine(s.ground_speed_kt, gs, true);
   return s;
 }
 

@@ -1,25 +1,138 @@
 // svs/datalink/state_store.h — the latest value of everything the datalink
-// received, with freshness. Producers (decoders, the simulator) publish; the
-// frame clock takes a snapshot per frame. Thread-safe; publishers never block
-// on the renderer (a short mutex only).
+// received. Producers (decoders on the datalink threads, the simulator)
+// publish; the frame takes one snapshot per frame. Thread-safe: one short
+// mutex; a message's values are published together and the snapshot copies
+// everything under the same lock, so a frame never sees half a message.
+//
+// Per value the store keeps the latest sample of every source. The snapshot
+// picks, per value, the highest-priority source whose sample is valid (falling
+// back to the best non-valid one, so a loss is visible) and records the choice.
 #pragma once
 
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
 #include <mutex>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
 
+#include "svs/datalink/decode.h"
+#include "svs/datalink/fisb.h"
+#include "svs/datalink/gdl90.h"
 #include "svs/datalink/ownship.h"
+#include "svs/datalink/values.h"
+#include "svs/datalink/weather.h"
 
 namespace svs::datalink {
 
-// How old a value may be before it is stale, per value (seconds).
-struct FreshnessLimits {
-  double position_s = 2.0;     // GPS at 5 Hz: ten periods
-  double attitude_s = 0.2;     // AHRS at 50 Hz: ten periods
-  double ground_speed_s = 2.0;
+using SourceId = std::uint8_t;
+inline constexpr std::size_t kMaxSources = 16;
+
+struct SourceConfig {
+  std::string name;                // e.g. "canaerospace:can0", "gdl90:4000"
+  int priority = 0;                // higher wins when two sources give the same value
+  double expected_period_s = 0.0;  // > 0: this source's nominal period, overrides the value's
 };
+
+// Per-value freshness limits (seconds); unset -> 2 x expected period.
+struct FreshnessLimits {
+  std::array<std::optional<double>, kValueCount> limit_s{};
+  void set(ValueId id, double seconds) { limit_s[index_of(id)] = seconds; }
+};
+
+struct Sample {
+  Sample() = default;
+  Sample(ValueId id_, double value_, Quality quality_ = Quality::kValid, std::optional<TimePoint> source_time_ = {})
+      : id(id_), value(value_), quality(quality_), source_time(source_time_) {}
+  ValueId id = ValueId::kLatitude;
+  double value = 0.0;
+  Quality quality = Quality::kValid;
+  std::optional<TimePoint> source_time;
+};
+
+struct SourceCounters {
+  std::uint64_t messages = 0;        // decoded without error
+  std::uint64_t decode_errors = 0;   // sum of errors_by_kind
+  std::uint64_t range_errors = 0;    // values published as invalid by the range check
+  std::uint64_t drops = 0;           // lost before decoding (queue overflow, kernel buffer)
+  std::uint64_t sequence_gaps = 0;   // messages missing according to a sequence counter
+  std::uint64_t sequence_repeats = 0;
+  std::array<std::uint64_t, kDecodeErrorCount> errors_by_kind{};
+};
+
+// Why the snapshot took a value from the source it did.
+enum class Selection : std::uint8_t {
+  kNone,             // nobody ever sent this value
+  kOnlySource,       // one source gives it
+  kHighestPriority,  // several do; the highest-priority one is valid
+  kFallback,         // a higher-priority source is not valid; a lower one is used
+  kBestOfInvalid,    // no source valid; the highest-priority one shown with its quality
+};
+const char* to_string(Selection s);
+
+struct ValueSnapshot {
+  double value = 0.0;
+  Quality quality = Quality::kNeverReceived;
+  SourceId source = 0;
+  Selection selection = Selection::kNone;
+  std::uint8_t candidates = 0;       // sources that ever gave this value
+  TimePoint receive_time{};
+  std::optional<TimePoint> source_time;
+  double age_s = 0.0;                // snapshot time - receive time
+  double freshness_limit_s = 0.0;
+  std::uint64_t source_switches = 0; // times the chosen source changed
+};
+
+struct SourceSnapshot {
+  std::string name;
+  int priority = 0;
+  SourceCounters counters;
+  std::optional<TimePoint> last_receive;
+};
+
+struct TrafficSnapshot {
+  Gdl90Traffic report;
+  SourceId source = 0;
+  double age_s = 0.0;
+};
+
+// The plain value the frame loop reads: a copy, never a reference into the store.
+struct StateSnapshot {
+  TimePoint taken_at{};
+  std::array<ValueSnapshot, kValueCount> values{};
+  const ValueSnapshot& operator[](ValueId id) const { return values[index_of(id)]; }
+
+  // Composites for the frame: quality is the worst component's, receive time
+  // the oldest component's, age the largest.
+  Timed<Position> position;   // latitude, longitude, altitude MSL (pressure altitude if no MSL)
+  Timed<Attitude> attitude;   // heading, pitch, roll
+  Timed<double> ground_speed_kt;
+
+  std::vector<SourceSnapshot> sources;  // indexed by SourceId
+  std::vector<TrafficSnapshot> traffic;
+  std::shared_ptr<const WeatherGrid> weather_grid;
+  std::shared_ptr<const HazardSet> hazards;
+  std::shared_ptr<const std::map<std::uint32_t, NexradBlock>> nexrad;  // by block key
+};
+using OwnshipSnapshot = StateSnapshot;
 
 class StateStore {
  public:
-  explicit StateStore(FreshnessLimits limits = {}) : limits_(limits) {}
+  static constexpr std::size_t kMaxTraffic = 64;
+  static constexpr std::size_t kMaxNexradBlocks = 20000;
+
+  explicit StateStore(FreshnessLimits limits = {});
+
+  // Registers a source; asserts fewer than kMaxSources. Source 0 is "local"
+  // (priority 0), which the publish_position/attitude helpers use.
+  SourceId add_source(SourceConfig config);
+  std::optional<SourceId> find_source(const std::string& name) const;
+
+  // All samples of one message, under one lock.
+  void publish(SourceId source, std::span<const Sample> samples, TimePoint receive_time);
 
   void publish_position(const Position& p, TimePoint source_time, TimePoint receive_time,
                         Quality quality = Quality::kValid);
@@ -28,16 +141,51 @@ class StateStore {
   void publish_ground_speed(double kt, TimePoint source_time, TimePoint receive_time,
                             Quality quality = Quality::kValid);
 
-  // Copy of the current state as of `now`: valid values older than their
-  // limit come back stale.
-  OwnshipSnapshot snapshot(TimePoint now) const;
+  void publish_traffic(SourceId source, const Gdl90Traffic& t, TimePoint receive_time);
+  void publish_weather_grid(SourceId source, std::shared_ptr<const WeatherGrid> grid, TimePoint receive_time);
+  void publish_hazards(SourceId source, std::shared_ptr<const HazardSet> hazards, TimePoint receive_time);
+  void publish_nexrad(SourceId source, std::span<const NexradBlock> blocks, TimePoint receive_time);
 
-  const FreshnessLimits& limits() const { return limits_; }
+  void count_message(SourceId source, TimePoint receive_time);
+  void count_error(SourceId source, DecodeError kind);
+  void count_drops(SourceId source, std::uint64_t n);
+  void count_sequence(SourceId source, std::uint64_t gaps, std::uint64_t repeats);
+
+  StateSnapshot snapshot(TimePoint now) const;
+
+  double freshness_limit_s(ValueId id, SourceId source) const;
 
  private:
+  struct Slot {
+    bool present = false;
+    double value = 0.0;
+    Quality quality = Quality::kNeverReceived;
+    TimePoint receive_time{};
+    std::optional<TimePoint> source_time;
+  };
+  struct Source {
+    SourceConfig config;
+    SourceCounters counters;
+    std::optional<TimePoint> last_receive;
+  };
+  struct TrafficSlot {
+    Gdl90Traffic report;
+    SourceId source = 0;
+    TimePoint receive_time{};
+  };
+
+  void store_sample(SourceId source, const Sample& s, TimePoint receive_time);
+
   FreshnessLimits limits_;
   mutable std::mutex mutex_;
-  OwnshipSnapshot state_;
+  std::vector<Source> sources_;
+  std::array<std::array<Slot, kMaxSources>, kValueCount> slots_{};
+  mutable std::array<std::optional<SourceId>, kValueCount> last_choice_{};
+  mutable std::array<std::uint64_t, kValueCount> switches_{};
+  std::map<std::uint32_t, TrafficSlot> traffic_;
+  std::shared_ptr<const WeatherGrid> weather_grid_;
+  std::shared_ptr<const HazardSet> hazards_;
+  std::shared_ptr<const std::map<std::uint32_t, NexradBlock>> nexrad_;
 };
 
 }  // namespace svs::datalink

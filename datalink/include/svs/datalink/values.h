@@ -1,0 +1,49 @@
+// svs/datalink/values.h — the aircraft-state values the datalink knows, with
+// their unit, expected update period and plausible range. Every codec maps
+// what it decodes onto these ids; the state store keeps one slot per id.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace svs::datalink {
+
+enum class ValueId : std::uint8_t {
+  kLatitude,          // deg, WGS84
+  kLongitude,         // deg, WGS84
+  kAltitudeMsl,       // ft, baro-corrected (or simulator MSL) altitude
+  kPressureAltitude,  // ft, standard (1013.25 hPa) altitude
+  kHeightEllipsoid,   // ft, GNSS height above the WGS84 ellipsoid
+  kPitch,             // deg, nose up positive
+  kRoll,              // deg, right wing down positive
+  kHeading,           // deg, as the source reports it (see docs/protocols)
+  kSideslip,          // deg
+  kAngleOfAttack,     // deg
+  kVerticalSpeed,     // ft/min
+  kIndicatedAirspeed, // kt
+  kTrueAirspeed,      // kt
+  kGroundSpeed,       // kt
+  kTrack,             // deg true
+  kBaroSetting,       // hPa
+  kRadioHeight,       // ft
+};
+inline constexpr std::size_t kValueCount = 17;
+
+struct ValueInfo {
+  std::string_view name;       // snake_case, used in JSON and config
+  std::string_view unit;
+  double expected_period_s;    // nominal update period; default freshness = 2x
+  double min;                  // plausible range; outside -> invalid
+  double max;
+};
+
+const ValueInfo& value_info(ValueId id) noexcept;
+std::optional<ValueId> value_from_name(std::string_view name) noexcept;
+
+inline constexpr std::size_t index_of(ValueId id) noexcept { return static_cast<std::size_t>(id); }
+inline constexpr ValueId value_at(std::size_t i) noexcept { return static_cast<ValueId>(i); }
+
+}  // namespace svs::datalink

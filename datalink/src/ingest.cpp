@@ -1,0 +1,238 @@
+#include "svs/datalink/ingest.h"
+
+#include <cmath>
+#include <vector>
+
+#include "svs/datalink/canfix.h"
+#include "svs/datalink/fisb.h"
+#include "svs/datalink/flightgear.h"
+#include "svs/datalink/gdl90.h"
+#include "svs/datalink/xplane.h"
+
+namespace svs::datalink {
+
+namespace {
+
+constexpr std::size_t kMaxSamples = kValueCount;
+
+struct Batch {
+  std::array<Sample, kMaxSamples> s{};
+  std::size_t n = 0;
+  void add(ValueId id, double v, Quality q = Quality::kValid) {
+    if (n < s.size()) s[n++] = Sample{id, v, q, std::nullopt};
+  }
+  void add(ValueId id, const std::optional<double>& v, Quality q = Quality::kValid) {
+    if (v) add(id, *v, q);
+  }
+  std::span<Sample> span() { return {s.data(), n}; }
+};
+
+double wrap360(double deg) {
+  double d = std::fmod(deg, 360.0);
+  return d < 0 ? d + 360.0 : d;
+}
+
+}  // namespace
+
+const char* to_string(Protocol p) {
+  switch (p) {
+    case Protocol::kGdl90: return "gdl90";
+    case Protocol::kXPlane: return "xplane";
+    case Protocol::kFlightGear: return "fgfs";
+    case Protocol::kWeather: return "weather";
+    case Protocol::kCanAerospace: return "canaerospace";
+    case Protocol::kCanFix: return "canfix";
+  }
+  return "unknown";
+}
+
+std::optional<Protocol> protocol_from_name(std::string_view name) {
+  for (Protocol p : {Protocol::kGdl90, Protocol::kXPlane, Protocol::kFlightGear, Protocol::kWeather,
+                     Protocol::kCanAerospace, Protocol::kCanFix}) {
+    if (name == to_string(p)) return p;
+  }
+  return std::nullopt;
+}
+
+std::uint16_t default_port(Protocol p) {
+  switch (p) {
+    case Protocol::kGdl90: return kGdl90DefaultPort;
+    case Protocol::kXPlane: return kXPlaneDefaultPort;
+    case Protocol::kFlightGear: return 5500;
+    case Protocol::kWeather: return kWeatherDefaultPort;
+    default: return 0;
+  }
+}
+
+Ingest::Ingest(StateStore& store, Protocol protocol, SourceId source)
+    : store_(store), protocol_(protocol), source_(source) {
+  if (protocol == Protocol::kCanAerospace) canas_sequence_ = std::make_unique<CanasSequence>();
+}
+
+void Ingest::fail(DecodeError kind) { store_.count_error(source_, kind); }
+
+void Ingest::publish_checked(std::span<Sample> samples, TimePoint rx) {
+  std::uint64_t range_errors = 0;
+  for (Sample& s : samples) {
+    if (s.id == ValueId::kHeading || s.id == ValueId::kTrack) s.value = wrap360(s.value);
+    const ValueInfo& info = value_info(s.id);
+    if (!std::isfinite(s.value) || s.value < info.min || s.value > info.max) {
+      if (s.quality == Quality::kValid) s.quality = Quality::kInvalid;
+      ++range_errors;
+    }
+  }
+  store_.publish(source_, samples, rx);
+  store_.count_message(source_, rx);
+  if (range_errors) store_.count_error(source_, DecodeError::kOutOfRange);
+}
+
+void Ingest::datagram(std::span<const std::uint8_t> bytes, TimePoint rx) {
+  switch (protocol_) {
+    case Protocol::kGdl90: gdl90(bytes, rx); return;
+    case Protocol::kWeather: weather(bytes, rx); return;
+    case Protocol::kXPlane: {
+      auto x = xplane_decode(bytes);
+      if (!x) return fail(x.error().kind);
+      Batch b;
+      b.add(ValueId::kIndicatedAirspeed, x->ias_kt);
+      b.add(ValueId::kTrueAirspeed, x->tas_kt);
+      b.add(ValueId::kGroundSpeed, x->ground_speed_kt);
+      b.add(ValueId::kVerticalSpeed, x->vertical_speed_fpm);
+      b.add(ValueId::kPitch, x->pitch_deg);
+      b.add(ValueId::kRoll, x->roll_deg);
+      b.add(ValueId::kHeading, x->heading_true_deg);
+      b.add(ValueId::kAngleOfAttack, x->aoa_deg);
+      b.add(ValueId::kSideslip, x->sideslip_deg);
+      b.add(ValueId::kTrack, x->track_deg);
+      b.add(ValueId::kLatitude, x->lat_deg);
+      b.add(ValueId::kLongitude, x->lon_deg);
+      b.add(ValueId::kAltitudeMsl, x->alt_ft_msl);
+      b.add(ValueId::kRadioHeight, x->alt_ft_agl);
+      publish_checked(b.span(), rx);
+      return;
+    }
+    case Protocol::kFlightGear: {
+      auto f = flightgear_decode(bytes);
+      if (!f) return fail(f.error().kind);
+      Batch b;
+      b.add(ValueId::kLatitude, f->lat_deg);
+      b.add(ValueId::kLongitude, f->lon_deg);
+      b.add(ValueId::kAltitudeMsl, f->alt_ft_msl);
+      b.add(ValueId::kRadioHeight, f->agl_ft);
+      b.add(ValueId::kPitch, f->pitch_deg);
+      b.add(ValueId::kRoll, f->roll_deg);
+      b.add(ValueId::kHeading, f->heading_true_deg);
+      b.add(ValueId::kIndicatedAirspeed, f->ias_kt);
+      b.add(ValueId::kVerticalSpeed, f->vertical_speed_fpm);
+      b.add(ValueId::kGroundSpeed, f->ground_speed_kt);
+      b.add(ValueId::kTrack, f->track_deg);
+      b.add(ValueId::kAngleOfAttack, f->aoa_deg);
+      b.add(ValueId::kSideslip, f->sideslip_deg);
+      publish_checked(b.span(), rx);
+      return;
+    }
+    case Protocol::kCanAerospace:
+    case Protocol::kCanFix: fail(DecodeError::kUnsupported); return;  // CAN protocol on a datagram source
+  }
+}
+
+void Ingest::gdl90(std::span<const std::uint8_t> bytes, TimePoint rx) {
+  for (const auto& frame : gdl90_split(bytes)) {
+    if (!frame.delimited) { fail(DecodeError::kBadFraming); continue; }
+    auto raw = gdl90_unframe(frame.bytes);
+    if (!raw) { fail(raw.error().kind); continue; }
+    auto msg = gdl90_decode_message(*raw);
+    if (!msg) { fail(msg.error().kind); continue; }
+    if (const auto* t = std::get_if<Gdl90Traffic>(&*msg)) {
+      if (!t->ownship) {
+        store_.publish_traffic(source_, *t, rx);
+        store_.count_message(source_, rx);
+        continue;
+      }
+      Batch b;
+      const Quality pos_q = t->position_valid() ? Quality::kValid : Quality::kInvalid;
+      b.add(ValueId::kLatitude, t->lat_deg, pos_q);
+      b.add(ValueId::kLongitude, t->lon_deg, pos_q);
+      b.add(ValueId::kPressureAltitude, t->pressure_altitude_ft);
+      b.add(ValueId::kGroundSpeed, t->ground_speed_kt);
+      b.add(ValueId::kVerticalSpeed, t->vertical_speed_fpm);
+      if (t->track_type == 1) b.add(ValueId::kTrack, t->track_deg);
+      publish_checked(b.span(), rx);
+    } else if (const auto* g = std::get_if<Gdl90GeoAltitude>(&*msg)) {
+      Batch b;
+      b.add(ValueId::kHeightEllipsoid, g->height_ellipsoid_ft, g->vertical_warning ? Quality::kInvalid : Quality::kValid);
+      publish_checked(b.span(), rx);
+    } else if (const auto* a = std::get_if<ForeFlightAhrs>(&*msg)) {
+      Batch b;
+      b.add(ValueId::kRoll, a->roll_deg);
+      b.add(ValueId::kPitch, a->pitch_deg);
+      b.add(ValueId::kHeading, a->heading_deg);
+      b.add(ValueId::kIndicatedAirspeed, a->ias_kt);
+      b.add(ValueId::kTrueAirspeed, a->tas_kt);
+      publish_checked(b.span(), rx);
+    } else if (const auto* u = std::get_if<Gdl90Uplink>(&*msg)) {
+      auto nexrad = uat_uplink_nexrad(u->payload);
+      if (!nexrad) { fail(nexrad.error().kind); continue; }
+      store_.publish_nexrad(source_, nexrad->blocks, rx);
+      store_.count_message(source_, rx);
+    } else {
+      store_.count_message(source_, rx);  // heartbeat, ForeFlight ID
+    }
+  }
+}
+
+void Ingest::weather(std::span<const std::uint8_t> bytes, TimePoint rx) {
+  auto chunk = weather_decode_chunk(bytes);
+  if (!chunk) return fail(chunk.error().kind);
+  auto done = reassembler_.add(*chunk);
+  if (reassembler_.abandoned() != abandoned_seen_) {
+    store_.count_sequence(source_, reassembler_.abandoned() - abandoned_seen_, 0);
+    abandoned_seen_ = reassembler_.abandoned();
+  }
+  if (!done) return fail(done.error().kind);
+  store_.count_message(source_, rx);
+  if (!done->has_value()) return;
+  const auto& product = **done;
+  if (product.kind == WeatherKind::kGrid) {
+    auto grid = weather_decode_grid(product.payload, product.sequence);
+    if (!grid) return fail(grid.error().kind);
+    store_.publish_weather_grid(source_, std::make_shared<const WeatherGrid>(std::move(grid).value()), rx);
+  } else {
+    auto hz = weather_decode_hazards(product.payload, product.sequence);
+    if (!hz) return fail(hz.error().kind);
+    store_.publish_hazards(source_, std::make_shared<const HazardSet>(std::move(hz).value()), rx);
+  }
+}
+
+void Ingest::can_frame(const CanFrame& frame, TimePoint rx) {
+  if (protocol_ == Protocol::kCanAerospace) {
+    auto m = canas_decode(frame);
+    if (!m) return fail(m.error().kind);
+    const auto seq = canas_sequence_->update(m->message_id, m->message_code);
+    if (seq.gap || seq.repeat) store_.count_sequence(source_, seq.gap, seq.repeat ? 1 : 0);
+    if (seq.repeat) {  // the same message again: counted, not re-published
+      store_.count_message(source_, rx);
+      return;
+    }
+    Batch b;
+    if (m->value) b.add(m->value_id, *m->value);
+    else b.add(m->value_id, 0.0, Quality::kFailed);  // NODATA / ERROR: the source has no good value
+    publish_checked(b.span(), rx);
+    return;
+  }
+  if (protocol_ == Protocol::kCanFix) {
+    auto p = canfix_decode(frame);
+    if (!p) return fail(p.error().kind);
+    if (p->index != 0) {  // secondary instances (e.g. a second AHRS) are not used yet
+      store_.count_message(source_, rx);
+      return;
+    }
+    Batch b;
+    b.add(p->value_id, p->value, p->quality());
+    publish_checked(b.span(), rx);
+    return;
+  }
+  fail(DecodeError::kUnsupported);  // datagram protocol on a CAN source
+}
+
+}  // namespace svs::datalink

@@ -1,0 +1,455 @@
+#include "svs/datalink/transport.h"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <linux/can.h>
+#include <linux/can/raw.h>
+#include <net/if.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/eventfd.h>
+#include <sys/ioctl.h>
+#include <sys/socket.h>
+#include <sys/time.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <mutex>
+#include <thread>
+
+#include "bounded_queue.h"
+
+namespace svs::datalink {
+
+namespace {
+
+std::string errno_text() { return std::strerror(errno); }
+
+struct Fd {
+  int fd = -1;
+  Fd() = default;
+  explicit Fd(int f) : fd(f) {}
+  Fd(Fd&& o) noexcept : fd(o.fd) { o.fd = -1; }
+  Fd& operator=(Fd&& o) noexcept {
+    if (this != &o) { reset(); fd = o.fd; o.fd = -1; }
+    return *this;
+  }
+  ~Fd() { reset(); }
+  void reset() {
+    if (fd >= 0) ::close(fd);
+    fd = -1;
+  }
+};
+
+template <typename T>
+void set_opt(int fd, int level, int name, T value) {
+  (void)::setsockopt(fd, level, name, &value, sizeof value);
+}
+
+Result<Fd> open_udp(const UdpEndpoint& ep, int rcvbuf) {
+  in6_addr a6{};
+  in_addr a4{};
+  const bool v6 = ::inet_pton(AF_INET6, ep.bind_address.c_str(), &a6) == 1;
+  if (!v6 && ::inet_pton(AF_INET, ep.bind_address.c_str(), &a4) != 1) {
+    return make_error(ErrorCode::kConfig, "udp: bind address '" + ep.bind_address + "' is neither IPv4 nor IPv6");
+  }
+  Fd s(::socket(v6 ? AF_INET6 : AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
+  if (s.fd < 0) return make_error(ErrorCode::kPlatform, "udp: socket: " + errno_text());
+  set_opt(s.fd, SOL_SOCKET, SO_REUSEADDR, 1);
+  set_opt(s.fd, SOL_SOCKET, SO_BROADCAST, 1);
+  set_opt(s.fd, SOL_SOCKET, SO_RXQ_OVFL, 1);
+  set_opt(s.fd, SOL_SOCKET, SO_TIMESTAMP, 1);
+  if (rcvbuf > 0) set_opt(s.fd, SOL_SOCKET, SO_RCVBUF, rcvbuf);
+  int bound = -1;
+  if (v6) {
+    set_opt(s.fd, IPPROTO_IPV6, IPV6_V6ONLY, 0);  // "::" also receives IPv4 (mapped)
+    set_opt(s.fd, IPPROTO_IPV6, IPV6_RECVPKTINFO, 1);
+    set_opt(s.fd, IPPROTO_IP, IP_PKTINFO, 1);
+    sockaddr_in6 sa{};
+    sa.sin6_family = AF_INET6;
+    sa.sin6_port = htons(ep.port);
+    sa.sin6_addr = a6;
+    bound = ::bind(s.fd, reinterpret_cast<const sockaddr*>(&sa), sizeof sa);
+  } else {
+    set_opt(s.fd, IPPROTO_IP, IP_PKTINFO, 1);
+    sockaddr_in sa{};
+    sa.sin_family = AF_INET;
+    sa.sin_port = htons(ep.port);
+    sa.sin_addr = a4;
+    bound = ::bind(s.fd, reinterpret_cast<const sockaddr*>(&sa), sizeof sa);
+  }
+  if (bound != 0) {
+    return make_error(ErrorCode::kPlatform, "udp: bind " + ep.bind_address + " port " + std::to_string(ep.port) + ": " + errno_text());
+  }
+  return s;
+}
+
+std::uint16_t bound_port(int fd) {
+  sockaddr_storage ss{};
+  socklen_t len = sizeof ss;
+  if (::getsockname(fd, reinterpret_cast<sockaddr*>(&ss), &len) != 0) return 0;
+  if (ss.ss_family == AF_INET6) return ntohs(reinterpret_cast<const sockaddr_in6*>(&ss)->sin6_port);
+  return ntohs(reinterpret_cast<const sockaddr_in*>(&ss)->sin_port);
+}
+
+Result<Fd> open_can(const CanEndpoint& ep) {
+  Fd s(::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW));
+  if (s.fd < 0) {
+    return make_error(ErrorCode::kPlatform, "socketcan: " + errno_text() +
+                                                (errno == EAFNOSUPPORT ? " (this kernel has no SocketCAN; see scripts/kernel-tests.sh)" : ""));
+  }
+  if (ep.interface.empty() || ep.interface.size() >= IFNAMSIZ) return make_error(ErrorCode::kConfig, "socketcan: bad interface name");
+  ifreq ifr{};
+  std::memcpy(ifr.ifr_name, ep.interface.c_str(), ep.interface.size());
+  if (::ioctl(s.fd, SIOCGIFINDEX, &ifr) != 0) {
+    return make_error(ErrorCode::kPlatform, "socketcan: interface " + ep.interface + ": " + errno_text());
+  }
+  set_opt(s.fd, SOL_SOCKET, SO_RXQ_OVFL, 1);
+  set_opt(s.fd, SOL_SOCKET, SO_TIMESTAMP, 1);
+  sockaddr_can addr{};
+  addr.can_family = AF_CAN;
+  addr.can_ifindex = ifr.ifr_ifindex;
+  if (::bind(s.fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
+    return make_error(ErrorCode::kPlatform, "socketcan: bind " + ep.interface + ": " + errno_text());
+  }
+  return s;
+}
+
+std::int64_t wall_now_us() {
+  timeval tv{};
+  ::gettimeofday(&tv, nullptr);
+  return static_cast<std::int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
+}
+
+}  // namespace
+
+int default_priority(Protocol p) {
+  switch (p) {
+    case Protocol::kCanAerospace:
+    case Protocol::kCanFix: return 30;
+    case Protocol::kXPlane:
+    case Protocol::kFlightGear: return 20;
+    case Protocol::kGdl90: return 10;
+    case Protocol::kWeather: return 0;
+  }
+  return 0;
+}
+
+struct Datalink::Impl {
+  struct Channel {
+    Fd fd;
+    bool is_can = false;
+    Protocol protocol = Protocol::kGdl90;
+    std::string name;
+    std::uint16_t port = 0;
+    SourceId source = 0;
+    std::unique_ptr<Ingest> ingest;
+    std::uint32_t last_ovfl = 0;
+    std::atomic<std::uint64_t> received{0}, queue_drops{0}, kernel_drops{0}, decoded{0};
+  };
+
+  DatalinkConfig config;
+  StateStore* store = nullptr;
+  std::vector<std::unique_ptr<Channel>> channels;
+  Fd wake;  // eventfd: stop
+  detail::BoundedQueue<Packet> queue{4096};
+  std::thread rx_thread, decode_thread;
+  std::atomic<bool> stopping{false};
+  std::atomic<std::uint64_t> pushed{0}, finished{0};
+  std::once_flag stopped;
+
+  explicit Impl(std::size_t capacity) : queue(capacity) {}
+
+  void note_kernel_drops(Channel& ch, std::uint32_t ovfl) {
+    if (ovfl != ch.last_ovfl) {
+      const std::uint32_t delta = ovfl - ch.last_ovfl;  // the kernel counter wraps at 2^32
+      ch.last_ovfl = ovfl;
+      ch.kernel_drops += delta;
+      store->count_drops(ch.source, delta);
+    }
+  }
+
+  void enqueue(Packet&& p) {
+    Channel& ch = *channels[p.channel];
+    ch.received++;
+    pushed++;
+    if (auto dropped = queue.push(std::move(p))) {
+      Channel& victim = *channels[dropped->channel];
+      victim.queue_drops++;
+      store->count_drops(victim.source, 1);
+      finished++;
+    }
+  }
+
+  // Reads every datagram waiting on a UDP socket.
+  void drain_udp(std::size_t index) {
+    Channel& ch = *channels[index];
+    std::array<std::uint8_t, 65536> buf;
+    alignas(cmsghdr) std::array<char, 256> control;
+    for (int n = 0; n < 256; ++n) {
+      sockaddr_storage from{};
+      iovec iov{buf.data(), buf.size()};
+      msghdr msg{};
+      msg.msg_name = &from;
+      msg.msg_namelen = sizeof from;
+      msg.msg_iov = &iov;
+      msg.msg_iovlen = 1;
+      msg.msg_control = control.data();
+      msg.msg_controllen = control.size();
+      const ssize_t got = ::recvmsg(ch.fd.fd, &msg, MSG_DONTWAIT);
+      if (got < 0) return;  // EAGAIN: drained
+      Packet p;
+      p.channel = index;
+      p.receive_time = Clock::now();
+      p.wall_time_us = wall_now_us();
+      p.bytes.assign(buf.begin(), buf.begin() + got);
+      p.dst_port = ch.port;
+      for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+          std::uint32_t ovfl = 0;
+          std::memcpy(&ovfl, CMSG_DATA(c), sizeof ovfl);
+          note_kernel_drops(ch, ovfl);
+        } else if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
+          timeval tv{};
+          std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
+          p.wall_time_us = static_cast<std::int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
+        } else if (c->cmsg_level == IPPROTO_IP && c->cmsg_type == IP_PKTINFO) {
+          in_pktinfo pi{};
+          std::memcpy(&pi, CMSG_DATA(c), sizeof pi);
+          std::memcpy(p.dst_addr.data(), &pi.ipi_addr, 4);
+        } else if (c->cmsg_level == IPPROTO_IPV6 && c->cmsg_type == IPV6_PKTINFO) {
+          in6_pktinfo pi{};
+          std::memcpy(&pi, CMSG_DATA(c), sizeof pi);
+          std::memcpy(p.dst_addr.data(), &pi.ipi6_addr, 16);
+          p.ipv6 = true;
+        }
+      }
+      if (from.ss_family == AF_INET6) {
+        const auto* sa = reinterpret_cast<const sockaddr_in6*>(&from);
+        p.src_port = ntohs(sa->sin6_port);
+        if (IN6_IS_ADDR_V4MAPPED(&sa->sin6_addr)) {
+          p.ipv6 = false;
+          std::memcpy(p.src_addr.data(), &sa->sin6_addr.s6_addr[12], 4);
+          in6_addr dst{};
+          std::memcpy(&dst, p.dst_addr.data(), sizeof dst);
+          if (IN6_IS_ADDR_V4MAPPED(&dst)) std::memmove(p.dst_addr.data(), p.dst_addr.data() + 12, 4);
+        } else {
+          p.ipv6 = true;
+          std::memcpy(p.src_addr.data(), &sa->sin6_addr, 16);
+        }
+      } else {
+        const auto* sa = reinterpret_cast<const sockaddr_in*>(&from);
+        p.src_port = ntohs(sa->sin_port);
+        p.ipv6 = false;
+        std::memcpy(p.src_addr.data(), &sa->sin_addr, 4);
+      }
+      enqueue(std::move(p));
+    }
+  }
+
+  void drain_can(std::size_t index) {
+    Channel& ch = *channels[index];
+    alignas(cmsghdr) std::array<char, 128> control;
+    for (int n = 0; n < 256; ++n) {
+      can_frame cf{};
+      iovec iov{&cf, sizeof cf};
+      msghdr msg{};
+      msg.msg_iov = &iov;
+      msg.msg_iovlen = 1;
+      msg.msg_control = control.data();
+      msg.msg_controllen = control.size();
+      const ssize_t got = ::recvmsg(ch.fd.fd, &msg, MSG_DONTWAIT);
+      if (got < 0) return;
+      if (static_cast<std::size_t>(got) != sizeof cf) continue;  // CAN FD frame on a classic socket
+      Packet p;
+      p.channel = index;
+      p.is_can = true;
+      p.receive_time = Clock::now();
+      p.wall_time_us = wall_now_us();
+      for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+          std::uint32_t ovfl = 0;
+          std::memcpy(&ovfl, CMSG_DATA(c), sizeof ovfl);
+          note_kernel_drops(ch, ovfl);
+        } else if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
+          timeval tv{};
+          std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
+          p.wall_time_us = static_cast<std::int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
+        }
+      }
+      if (cf.can_id & CAN_ERR_FLAG) continue;  // error frames are not data
+      p.frame.extended = (cf.can_id & CAN_EFF_FLAG) != 0;
+      p.frame.remote = (cf.can_id & CAN_RTR_FLAG) != 0;
+      p.frame.id = cf.can_id & (p.frame.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
+      p.frame.dlc = cf.can_dlc > 8 ? 8 : cf.can_dlc;
+      std::memcpy(p.frame.data.data(), cf.data, 8);
+      enqueue(std::move(p));
+    }
+  }
+
+  void rx_loop() {
+    std::vector<pollfd> fds;
+    for (const auto& ch : channels) fds.push_back(pollfd{ch->fd.fd, POLLIN, 0});
+    fds.push_back(pollfd{wake.fd, POLLIN, 0});
+    while (!stopping.load()) {
+      const int r = ::poll(fds.data(), fds.size(), 200);
+      if (r < 0 && errno != EINTR) break;
+      if (fds.back().revents & POLLIN) break;
+      for (std::size_t i = 0; i + 1 < fds.size(); ++i) {
+        if (!(fds[i].revents & POLLIN)) continue;
+        if (channels[i]->is_can) drain_can(i);
+        else drain_udp(i);
+      }
+    }
+    queue.close();
+  }
+
+  void decode_loop() {
+    while (true) {
+      auto p = queue.pop(std::chrono::milliseconds(100));
+      if (!p) {
+        if (queue.closed() && queue.size() == 0) return;
+        continue;
+      }
+      Channel& ch = *channels[p->channel];
+      if (config.tap) config.tap(*p);
+      if (config.decode) {
+        if (p->is_can) ch.ingest->can_frame(p->frame, p->receive_time);
+        else ch.ingest->datagram(p->bytes, p->receive_time);
+      }
+      ch.decoded++;
+      finished++;
+    }
+  }
+};
+
+Datalink::Datalink(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Datalink::~Datalink() { stop(); }
+
+Result<std::unique_ptr<Datalink>> Datalink::start(DatalinkConfig config, StateStore& store) {
+  auto impl = std::make_unique<Impl>(config.queue_capacity == 0 ? 1 : config.queue_capacity);
+  impl->store = &store;
+  for (const UdpEndpoint& ep : config.udp) {
+    if (is_can(ep.protocol)) return make_error(ErrorCode::kConfig, std::string("udp: ") + to_string(ep.protocol) + " is a CAN protocol");
+    auto fd = open_udp(ep, config.socket_receive_buffer_bytes);
+    if (!fd) return fd.error();
+    auto ch = std::make_unique<Impl::Channel>();
+    ch->fd = std::move(fd).value();
+    ch->protocol = ep.protocol;
+    ch->port = bound_port(ch->fd.fd);
+    ch->name = std::string(to_string(ep.protocol)) + ":" + std::to_string(ch->port);
+    ch->source = store.add_source({ch->name, ep.priority.value_or(default_priority(ep.protocol)), 0.0});
+    ch->ingest = std::make_unique<Ingest>(store, ep.protocol, ch->source);
+    impl->channels.push_back(std::move(ch));
+  }
+  for (const CanEndpoint& ep : config.can) {
+    if (!is_can(ep.protocol)) return make_error(ErrorCode::kConfig, std::string("can: ") + to_string(ep.protocol) + " is not a CAN protocol");
+    auto fd = open_can(ep);
+    if (!fd) return fd.error();
+    auto ch = std::make_unique<Impl::Channel>();
+    ch->fd = std::move(fd).value();
+    ch->is_can = true;
+    ch->protocol = ep.protocol;
+    ch->name = std::string(to_string(ep.protocol)) + ":" + ep.interface;
+    ch->source = store.add_source({ch->name, ep.priority.value_or(default_priority(ep.protocol)), 0.0});
+    ch->ingest = std::make_unique<Ingest>(store, ep.protocol, ch->source);
+    impl->channels.push_back(std::move(ch));
+  }
+  impl->wake = Fd(::eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK));
+  if (impl->wake.fd < 0) return make_error(ErrorCode::kPlatform, "datalink: eventfd: " + errno_text());
+  impl->config = std::move(config);
+  Impl* raw = impl.get();
+  impl->decode_thread = std::thread([raw] { raw->decode_loop(); });
+  impl->rx_thread = std::thread([raw] { raw->rx_loop(); });
+  return std::unique_ptr<Datalink>(new Datalink(std::move(impl)));
+}
+
+void Datalink::stop() {
+  if (!impl_) return;
+  std::call_once(impl_->stopped, [this] {
+    impl_->stopping = true;
+    const std::uint64_t one = 1;
+    (void)!::write(impl_->wake.fd, &one, sizeof one);
+    if (impl_->rx_thread.joinable()) impl_->rx_thread.join();
+    if (impl_->decode_thread.joinable()) impl_->decode_thread.join();
+  });
+}
+
+bool Datalink::wait_until_drained(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    if (impl_->finished.load() == impl_->pushed.load()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return impl_->finished.load() == impl_->pushed.load();
+}
+
+std::vector<std::uint16_t> Datalink::udp_ports() const {
+  std::vector<std::uint16_t> ports;
+  for (const auto& ch : impl_->channels) {
+    if (!ch->is_can) ports.push_back(ch->port);
+  }
+  return ports;
+}
+
+std::vector<ChannelStats> Datalink::stats() const {
+  std::vector<ChannelStats> out;
+  for (const auto& ch : impl_->channels) {
+    out.push_back(ChannelStats{ch->name, ch->received.load(), ch->queue_drops.load(), ch->kernel_drops.load(), ch->decoded.load()});
+  }
+  return out;
+}
+
+std::vector<SourceId> Datalink::sources() const {
+  std::vector<SourceId> out;
+  for (const auto& ch : impl_->channels) out.push_back(ch->source);
+  return out;
+}
+
+Result<UdpSender> UdpSender::open(const std::string& host, std::uint16_t port, bool broadcast) {
+  std::vector<std::uint8_t> addr;
+  int family = AF_INET;
+  sockaddr_in a4{};
+  sockaddr_in6 a6{};
+  if (::inet_pton(AF_INET, host.c_str(), &a4.sin_addr) == 1) {
+    a4.sin_family = AF_INET;
+    a4.sin_port = htons(port);
+    addr.assign(reinterpret_cast<const std::uint8_t*>(&a4), reinterpret_cast<const std::uint8_t*>(&a4) + sizeof a4);
+  } else if (::inet_pton(AF_INET6, host.c_str(), &a6.sin6_addr) == 1) {
+    family = AF_INET6;
+    a6.sin6_family = AF_INET6;
+    a6.sin6_port = htons(port);
+    addr.assign(reinterpret_cast<const std::uint8_t*>(&a6), reinterpret_cast<const std::uint8_t*>(&a6) + sizeof a6);
+  } else {
+    return make_error(ErrorCode::kConfig, "udp sender: '" + host + "' is not a numeric IPv4/IPv6 address");
+  }
+  const int fd = ::socket(family, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return make_error(ErrorCode::kPlatform, "udp sender: socket: " + errno_text());
+  if (broadcast) set_opt(fd, SOL_SOCKET, SO_BROADCAST, 1);
+  return UdpSender(fd, std::move(addr));
+}
+
+UdpSender::UdpSender(UdpSender&& o) noexcept : fd_(o.fd_), addr_(std::move(o.addr_)) { o.fd_ = -1; }
+UdpSender& UdpSender::operator=(UdpSender&& o) noexcept {
+  if (this != &o) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = o.fd_;
+    addr_ = std::move(o.addr_);
+    o.fd_ = -1;
+  }
+  return *this;
+}
+UdpSender::~UdpSender() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+Status UdpSender::send(std::span<const std::uint8_t> bytes) {
+  const ssize_t n = ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(addr_.data()),
+                             static_cast<socklen_t>(addr_.size()));
+  if (n < 0 || static_cast<std::size_t>(n) != bytes.size()) return make_error(ErrorCode::kIo, "udp sender: sendto: " + errno_text());
+  return {};
+}
+
+}  // namespace svs::datalink

@@ -1,0 +1,70 @@
+#include "svs/datalink/xplane.h"
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "bytes.h"
+
+namespace svs::datalink {
+
+using namespace detail;
+
+namespace {
+
+constexpr std::size_t kHeader = 5;
+constexpr std::size_t kRecord = 36;
+constexpr float kUnused = -999.0f;
+
+void take(std::optional<double>& out, float v) {
+  if (v != kUnused) out = static_cast<double>(v);
+}
+
+}  // namespace
+
+Decoded<XPlaneData> xplane_decode(std::span<const std::uint8_t> d) {
+  if (d.size() < kHeader) return decode_failure(DecodeError::kTooShort, "x-plane: " + std::to_string(d.size()) + " bytes, header needs 5");
+  if (std::memcmp(d.data(), "DATA", 4) != 0) return decode_failure(DecodeError::kBadMagic, "x-plane: not a DATA packet");
+  const std::size_t body = d.size() - kHeader;
+  if (body == 0) return decode_failure(DecodeError::kTooShort, "x-plane: DATA packet without records");
+  if (body % kRecord != 0) {
+    return decode_failure(DecodeError::kBadLength, "x-plane: " + std::to_string(body) + " record bytes, not a multiple of 36");
+  }
+  if (body / kRecord > 140) return decode_failure(DecodeError::kTooLong, "x-plane: more than 140 records");
+  XPlaneData x;
+  for (std::size_t off = kHeader; off < d.size(); off += kRecord) {
+    const std::int32_t index = static_cast<std::int32_t>(le32(&d[off]));
+    std::array<float, 8> v{};
+    for (std::size_t i = 0; i < 8; ++i) {
+      v[i] = f32(le32(&d[off + 4 + 4 * i]));
+      if (!std::isfinite(v[i])) {
+        return decode_failure(DecodeError::kNonFinite, "x-plane: record " + std::to_string(index) + " value " + std::to_string(i) + " is not finite");
+      }
+    }
+    ++x.records;
+    switch (index) {
+      case 3: take(x.ias_kt, v[0]); take(x.tas_kt, v[2]); take(x.ground_speed_kt, v[3]); break;
+      case 4: take(x.vertical_speed_fpm, v[2]); break;
+      case 17: take(x.pitch_deg, v[0]); take(x.roll_deg, v[1]); take(x.heading_true_deg, v[2]); break;
+      case 18: take(x.aoa_deg, v[0]); take(x.sideslip_deg, v[1]); take(x.track_deg, v[2]); break;
+      case 20: take(x.lat_deg, v[0]); take(x.lon_deg, v[1]); take(x.alt_ft_msl, v[2]); take(x.alt_ft_agl, v[3]); break;
+      default:
+        if (index < 0 || index > 255) return decode_failure(DecodeError::kOutOfRange, "x-plane: record index " + std::to_string(index));
+        ++x.ignored_records;
+        break;
+    }
+  }
+  return x;
+}
+
+std::vector<std::uint8_t> xplane_encode(std::span<const XPlaneRecord> records) {
+  std::vector<std::uint8_t> out{'D', 'A', 'T', 'A', '*'};
+  for (const XPlaneRecord& r : records) {
+    put_le32(out, static_cast<std::uint32_t>(r.index));
+    for (float f : r.values) put_le32(out, std::bit_cast<std::uint32_t>(f));
+  }
+  return out;
+}
+
+}  // namespace svs::datalink

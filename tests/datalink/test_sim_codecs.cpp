@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "svs/datalink/flightgear.h"
+#include "svs/datalink/xplane.h"
+
+using namespace svs::datalink;
+
+namespace {
+std::span<const std::uint8_t> bytes(const std::string& s) {
+  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
+}
+XPlaneRecord rec(std::int32_t i, std::array<float, 8> v) { return XPlaneRecord{i, v}; }
+constexpr float kU = -999.0f;
+}  // namespace
+
+TEST(XPlane, DecodesTheRecordsWeUse) {
+  const XPlaneRecord r[] = {rec(3, {110.0f, 109.0f, 118.0f, 121.0f, kU, 126.0f, 135.0f, 139.0f}),
+                            rec(4, {0.18f, kU, 520.0f, kU, 1.0f, 0.0f, 0.0f, kU}),
+                            rec(17, {-2.5f, 15.0f, 87.0f, 92.0f, kU, kU, kU, kU}),
+                            rec(18, {3.1f, 0.4f, 88.5f, -1.0f, kU, kU, kU, 0.2f}),
+                            rec(20, {22.1f, -159.6f, 6000.0f, 5200.0f, 0.0f, 6010.0f, 22.0f, -160.0f}),
+                            rec(13, {0, 0, 0, 0, 0, 0, 0, 0})};
+  auto x = xplane_decode(xplane_encode(r));
+  ASSERT_TRUE(x.ok()) << x.error().detail;
+  EXPECT_DOUBLE_EQ(*x->ias_kt, 110.0);
+  EXPECT_DOUBLE_EQ(*x->tas_kt, 118.0);
+  EXPECT_DOUBLE_EQ(*x->ground_speed_kt, 121.0);
+  EXPECT_DOUBLE_EQ(*x->vertical_speed_fpm, 520.0);
+  EXPECT_DOUBLE_EQ(*x->pitch_deg, -2.5);
+  EXPECT_DOUBLE_EQ(*x->roll_deg, 15.0);
+  EXPECT_DOUBLE_EQ(*x->heading_true_deg, 87.0);
+  EXPECT_NEAR(*x->aoa_deg, 3.1, 1e-6);
+  EXPECT_NEAR(*x->lat_deg, 22.1, 1e-5);
+  EXPECT_DOUBLE_EQ(*x->alt_ft_msl, 6000.0);
+  EXPECT_EQ(x->records, 6u);
+  EXPECT_EQ(x->ignored_records, 1u);
+}
+
+TEST(XPlane, DecodesKnownBytes) {
+  // "DATA*" + index 17 + pitch 1.0f, roll -999 (unused), ...
+  std::vector<std::uint8_t> d{'D', 'A', 'T', 'A', '*', 17, 0, 0, 0, 0x00, 0x00, 0x80, 0x3F};
+  for (int i = 0; i < 7; ++i) d.insert(d.end(), {0x00, 0xC0, 0x79, 0xC4});  // -999.0f
+  auto x = xplane_decode(d);
+  ASSERT_TRUE(x.ok()) << x.error().detail;
+  EXPECT_DOUBLE_EQ(*x->pitch_deg, 1.0);
+  EXPECT_FALSE(x->roll_deg.has_value());
+}
+
+TEST(XPlane, RejectsMalformedPackets) {
+  const XPlaneRecord r[] = {rec(17, {1, 2, 3, 4, 5, 6, 7, 8})};
+  auto good = xplane_encode(r);
+  EXPECT_EQ(xplane_decode(std::vector<std::uint8_t>{'D', 'A'}).error().kind, DecodeError::kTooShort);
+  auto magic = good;
+  magic[0] = 'X';
+  EXPECT_EQ(xplane_decode(magic).error().kind, DecodeError::kBadMagic);
+  auto trunc = good;
+  trunc.pop_back();
+  EXPECT_EQ(xplane_decode(trunc).error().kind, DecodeError::kBadLength);
+  EXPECT_EQ(xplane_decode(std::vector<std::uint8_t>(good.begin(), good.begin() + 5)).error().kind, DecodeError::kTooShort);
+  const XPlaneRecord nan[] = {rec(17, {std::numeric_limits<float>::quiet_NaN(), 0, 0, 0, 0, 0, 0, 0})};
+  EXPECT_EQ(xplane_decode(xplane_encode(nan)).error().kind, DecodeError::kNonFinite);
+  const XPlaneRecord inf[] = {rec(20, {0, std::numeric_limits<float>::infinity(), 0, 0, 0, 0, 0, 0})};
+  EXPECT_EQ(xplane_decode(xplane_encode(inf)).error().kind, DecodeError::kNonFinite);
+  const XPlaneRecord neg[] = {rec(-5, {0, 0, 0, 0, 0, 0, 0, 0})};
+  EXPECT_EQ(xplane_decode(xplane_encode(neg)).error().kind, DecodeError::kOutOfRange);
+}
+
+TEST(FlightGear, DecodesALineOfTheShippedProtocol) {
+  auto f = flightgear_decode(bytes("22.1000000,-159.6000000,6000.0,5200.0,-2.500,15.000,87.000,110.0,520.0,121.0,88.500,3.100,0.400\n"));
+  ASSERT_TRUE(f.ok()) << f.error().detail;
+  EXPECT_DOUBLE_EQ(f->lat_deg, 22.1);
+  EXPECT_DOUBLE_EQ(f->lon_deg, -159.6);
+  EXPECT_DOUBLE_EQ(f->alt_ft_msl, 6000.0);
+  EXPECT_DOUBLE_EQ(f->roll_deg, 15.0);
+  EXPECT_DOUBLE_EQ(f->sideslip_deg, 0.4);
+}
+
+TEST(FlightGear, RoundTripsTheEncoder) {
+  FlightGearData d{47.5, 8.5, 3000, 1500, 1, 2, 3, 100, -300, 105, 4, 5, 0.5};
+  auto f = flightgear_decode(bytes(flightgear_encode(d)));
+  ASSERT_TRUE(f.ok());
+  EXPECT_DOUBLE_EQ(f->lat_deg, 47.5);
+  EXPECT_DOUBLE_EQ(f->vertical_speed_fpm, -300.0);
+}
+
+TEST(FlightGear, RejectsMalformedLines) {
+  EXPECT_EQ(flightgear_decode(bytes("")).error().kind, DecodeError::kTooShort);
+  EXPECT_EQ(flightgear_decode(bytes("1,2,3\n")).error().kind, DecodeError::kBadText);
+  EXPECT_EQ(flightgear_decode(bytes("1,2,3,4,5,6,7,8,9,10,11,12,13,14\n")).error().kind, DecodeError::kBadText);
+  EXPECT_EQ(flightgear_decode(bytes("1,2,x,4,5,6,7,8,9,10,11,12,13\n")).error().kind, DecodeError::kBadText);
+  EXPECT_EQ(flightgear_decode(bytes("1,2,,4,5,6,7,8,9,10,11,12,13\n")).error().kind, DecodeError::kBadText);
+  EXPECT_EQ(flightgear_decode(bytes("1,2,nan,4,5,6,7,8,9,10,11,12,13\n")).error().kind, DecodeError::kNonFinite);
+  EXPECT_EQ(flightgear_decode(bytes("1,2,inf,4,5,6,7,8,9,10,11,12,13\n")).error().kind, DecodeError::kNonFinite);
+  EXPECT_EQ(flightgear_decode(bytes(std::string(2000, '1'))).error().kind, DecodeError::kTooLong);
+}
+
+TEST(FlightGear, ShippedProtocolFileDeclaresTheDecodedFieldsInOrder) {
+  // sim/flightgear/svs.xml and the decoder must agree on the chunk count.
+  const std::string path = std::string(SVS_SOURCE_DIR) + "/sim/flightgear/svs.xml";
+  FILE* f = std::fopen(path.c_str(), "r");
+  ASSERT_NE(f, nullptr) << path;
+  std::string text;
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+  std::fclose(f);
+  std::size_t chunks = 0;
+  for (std::size_t p = text.find("<chunk>"); p != std::string::npos; p = text.find("<chunk>", p + 1)) ++chunks;
+  EXPECT_EQ(chunks, kFlightGearFieldCount);
+  EXPECT_NE(text.find("<var_separator>,</var_separator>"), std::string::npos);
+  EXPECT_NE(text.find("<line_separator>newline</line_separator>"), std::string::npos);
+}
