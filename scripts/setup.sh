@@ -19,6 +19,8 @@ PACKAGES=(
   xvfb x11-apps x11-utils xauth
   # kernel-in-qemu tests (SocketCAN, gpio-sim)
   qemu-system-x86 busybox-static kmod cpio xz-utils can-utils
+  # terrain pyramid: deflate + CRC32 per tile
+  zlib1g-dev
 )
 
 missing=()

@@ -9,8 +9,11 @@ add_library(svs_terrain
   src/grid_mesh.cpp
   src/horizon.cpp)
 add_library(svs::terrain ALIAS svs_terrain)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
 target_include_directories(svs_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_include_directories(svs_terrain SYSTEM PRIVATE ${GEOTIFF_INCLUDE_DIR} ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(svs_terrain
   PUBLIC svs::core glm::glm
-  PRIVATE svs_warnings ${GeographicLib_LIBRARIES} ${GEOTIFF_LIBRARY} PkgConfig::TIFF)
+  PRIVATE svs_warnings ${GeographicLib_LIBRARIES} ${GEOTIFF_LIBRARY} PkgConfig::TIFF
+          svs_openimageio ZLIB::ZLIB Threads::Threads)

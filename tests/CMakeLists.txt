@@ -19,6 +19,7 @@ function(svs_add_test name)
 endfunction()
 
 add_subdirectory(terrain)
+add_subdirectory(lod)
 add_subdirectory(datalink)
 add_subdirectory(symbology)
 add_subdirectory(sim)

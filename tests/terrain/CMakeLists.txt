@@ -8,5 +8,8 @@ svs_add_test(test_terrain
     test_procedural.cpp
     test_grid_mesh.cpp
     test_reader_fuzz.cpp
+    test_mosaic.cpp
+    test_terrain_rgb.cpp
+    test_simplify.cpp
   LIBS svs::terrain
   LABELS terrain)

@@ -1,0 +1,49 @@
+// svs/terrain/prep.h — the terrain preprocessor behind `svs prep`: DEM files
+// in, one tile pyramid file out (pyramid.h, docs/formats/terrain-pyramid.md).
+//
+// Multi-threaded (tiles in parallel); the output is written to a temporary
+// file and renamed, so an interrupted run never leaves a valid-looking
+// pyramid. The header carries a fingerprint of the inputs (names, sizes,
+// content CRC32) and the format version: a rerun on unchanged input finds it
+// and does nothing.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "svs/core/result.h"
+#include "svs/terrain/dem.h"
+
+namespace svs::terrain {
+
+struct PrepOptions {
+  int threads = 0;       // 0: hardware concurrency
+  bool force = false;    // rebuild even when up to date
+  double horizon_max_distance_m = 30000.0;
+  // Called from the calling thread only, a few times a second and at the end.
+  std::function<void(const char* stage, std::size_t done, std::size_t total)> progress;
+};
+
+struct PrepSummary {
+  bool up_to_date = false;  // nothing was done
+  std::size_t tiles = 0;
+  int levels = 0;
+  std::size_t bytes = 0;         // output file size
+  std::size_t input_bytes = 0;
+  std::size_t void_count = 0;
+  double seconds = 0.0;
+  double max_geometric_error_m = 0.0;  // of the root tile
+};
+
+// Reads the inputs (read_dem_mosaic) and builds the pyramid.
+Result<PrepSummary> prep_terrain(const std::vector<std::string>& inputs, const std::string& output,
+                                 const PrepOptions& options);
+
+// Builds from a grid already in memory (tests, terrain-RGB). fingerprint
+// goes into the header as is.
+Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output, std::uint32_t fingerprint,
+                                  const PrepOptions& options);
+
+}  // namespace svs::terrain
