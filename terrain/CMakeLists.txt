@@ -7,7 +7,15 @@ add_library(svs_terrain
   src/dem_readers.cpp
   src/procedural.cpp
   src/grid_mesh.cpp
-  src/horizon.cpp)
+  src/horizon.cpp
+  src/mosaic.cpp
+  src/terrain_rgb_reader.cpp
+  src/simplify.cpp
+  src/pyramid.cpp
+  src/prep.cpp
+  src/chunk_mesh.cpp
+  src/lod_selector.cpp
+  src/tile_pager.cpp)
 add_library(svs::terrain ALIAS svs_terrain)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
