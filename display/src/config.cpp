@@ -529,4 +529,16 @@ std::string config_to_toml(const Config& cfg) {
   return out;
 }
 
+std::string config_reference_markdown() {
+  const Config defaults;
+  std::string out = "| key | flag | expected | default | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& f : config_fields()) {
+    std::string expected = f.expected;
+    for (std::size_t i = 0; (i = expected.find('|', i)) != std::string::npos; i += 2) expected.insert(i, "\\");
+    out += "| `" + f.section + "." + f.key + "` | " + (f.flag.empty() ? "" : "`--" + f.flag + "`") + " | " + expected +
+           " | `" + f.get(defaults) + "` | " + f.help + " |\n";
+  }
+  return out;
+}
+
 }  // namespace svs::display

@@ -38,3 +38,8 @@ add_test(NAME Svs.RunsInAnX11Window COMMAND sh -c
   $<TARGET_FILE:svs> ${svs_cli_dir}/window)
 set_tests_properties(Svs.RunsInAnX11Window PROPERTIES LABELS cli SKIP_RETURN_CODE 77
   PASS_REGULAR_EXPRESSION "X11 window.*frames 10 \\| p50")
+# docs/config.md's key table is what the program says it accepts.
+add_test(NAME Svs.ConfigReferenceMatchesDocs
+  COMMAND ${CMAKE_COMMAND} -DSVS=$<TARGET_FILE:svs> -DDOC=${CMAKE_SOURCE_DIR}/docs/config.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_config_doc.cmake)
+set_tests_properties(Svs.ConfigReferenceMatchesDocs PROPERTIES LABELS cli)

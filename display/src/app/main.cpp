@@ -13,6 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/commands.h"
+#include "app/prep.h"
 #include "svs/display/config.h"
 
 namespace {
@@ -94,8 +95,15 @@ int main(int argc, char** argv) {
 
   CLI::App* config = app.add_subcommand("config", "print the effective configuration as TOML");
   add_common(config, config_opts);
+  bool markdown = false;
+  config->add_flag("--markdown", markdown, "print the reference table of every key instead (docs/config.md)");
+
+  svs::app::PrepArgs prep_args;
+  CLI::App* prep = svs::app::add_prep_command(app, prep_args);
 
   CLI11_PARSE(app, argc, argv);
+
+  if (prep->parsed()) return svs::app::command_prep(prep_args);
 
   svs::display::Config cfg;
   if (render->parsed()) {
@@ -113,7 +121,8 @@ int main(int argc, char** argv) {
   }
   if (config->parsed()) {
     if (!build_config(config_opts, cfg, config)) return 2;
-    std::fputs(svs::display::config_to_toml(cfg).c_str(), stdout);
+    std::fputs(markdown ? svs::display::config_reference_markdown().c_str() : svs::display::config_to_toml(cfg).c_str(),
+               stdout);
     return 0;
   }
   spdlog::set_level(spdlog::level::warn);

@@ -73,5 +73,7 @@ Status load_config_text(const std::string& text, const std::string& name, Config
 Status set_config_value(Config& cfg, const std::string& name, const std::string& text);
 // Serialises every field (round-trips through load_config_text).
 std::string config_to_toml(const Config& cfg);
+// A Markdown table of every key: flag, expected form, default, meaning (docs/config.md).
+std::string config_reference_markdown();
 
 }  // namespace svs::display
