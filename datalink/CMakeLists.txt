@@ -1,4 +1,5 @@
 find_package(Threads REQUIRED)
+pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
 
 add_library(svs_datalink
   src/values.cpp
@@ -12,7 +13,9 @@ add_library(svs_datalink
   src/fisb.cpp
   src/candump.cpp
   src/ingest.cpp
-  src/transport.cpp)
+  src/transport.cpp
+  src/snapshot_json.cpp
+  src/pcap_writer.cpp)
 add_library(svs::datalink ALIAS svs_datalink)
 target_include_directories(svs_datalink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-target_link_libraries(svs_datalink PUBLIC svs::core Threads::Threads PRIVATE svs_warnings)
+target_link_libraries(svs_datalink PUBLIC svs::core Threads::Threads PRIVATE svs_warnings PkgConfig::PCAP)

@@ -13,6 +13,8 @@
 #include <spdlog/spdlog.h>
 
 #include "app/commands.h"
+#include "app/monitor.h"
+#include "app/record.h"
 #include "app/prep.h"
 #include "svs/display/config.h"
 
@@ -100,6 +102,9 @@ int main(int argc, char** argv) {
 
   svs::app::PrepArgs prep_args;
   CLI::App* prep = svs::app::add_prep_command(app, prep_args);
+
+  svs::app::add_monitor_command(app);
+  svs::app::add_record_command(app);
 
   CLI11_PARSE(app, argc, argv);
 
