@@ -1,5 +1,6 @@
 find_package(Threads REQUIRED)
 pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
+pkg_check_modules(GPIOD REQUIRED IMPORTED_TARGET libgpiod)
 
 add_library(svs_datalink
   src/values.cpp
@@ -15,7 +16,8 @@ add_library(svs_datalink
   src/ingest.cpp
   src/transport.cpp
   src/snapshot_json.cpp
-  src/pcap_writer.cpp)
+  src/pcap_writer.cpp
+  src/discretes.cpp)
 add_library(svs::datalink ALIAS svs_datalink)
 target_include_directories(svs_datalink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-target_link_libraries(svs_datalink PUBLIC svs::core Threads::Threads PRIVATE svs_warnings PkgConfig::PCAP)
+target_link_libraries(svs_datalink PUBLIC svs::core Threads::Threads PRIVATE svs_warnings PkgConfig::PCAP PkgConfig::GPIOD)

@@ -4,3 +4,6 @@ svs_add_test(test_datalink
           test_fisb.cpp test_candump.cpp test_ingest.cpp test_udp.cpp
   LIBS svs::datalink ZLIB::ZLIB
   LABELS datalink)
+
+# Needs SocketCAN (vcan0) and gpio-sim: skips here, runs inside qemu (scripts/kernel-tests.sh).
+svs_add_test(test_datalink_kernel SOURCES test_kernel.cpp LIBS svs::datalink LABELS "datalink;kernel")

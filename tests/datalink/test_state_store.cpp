@@ -157,3 +157,18 @@ TEST(StateStore, CountsErrorsByKindPerSource) {
   EXPECT_EQ(s.sources[src].counters.errors_by_kind[static_cast<std::size_t>(DecodeError::kBadCrc)], 2u);
   EXPECT_EQ(s.sources[src].counters.drops, 3u);
 }
+
+#include "svs/datalink/discretes.h"
+
+TEST(Debouncer, FollowsALevelOnlyAfterItHeldForTheDebounceTime) {
+  Debouncer d(0.02);
+  const TimePoint t0 = Clock::now();
+  EXPECT_FALSE(d.update(false, t0));
+  EXPECT_FALSE(d.update(true, t0 + 5ms));   // bounce
+  EXPECT_FALSE(d.update(false, t0 + 8ms));
+  EXPECT_FALSE(d.update(true, t0 + 10ms));
+  EXPECT_FALSE(d.update(true, t0 + 25ms));  // held 15 ms
+  EXPECT_TRUE(d.update(true, t0 + 31ms));   // held 21 ms
+  EXPECT_TRUE(d.update(false, t0 + 40ms));
+  EXPECT_FALSE(d.update(false, t0 + 61ms));
+}

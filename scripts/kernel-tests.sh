@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# SocketCAN and libgpiod tests against a real Linux kernel.
+#
+# This machine's kernel has neither SocketCAN nor GPIO, and there is no KVM, so
+# this boots Debian's own kernel (the version linux-image-amd64 points at)
+# under qemu (TCG) with a tiny busybox initramfs, shares the host's /usr and
+# the build folder over 9p, creates vcan0 and a gpio-sim chip, and runs
+# tests/datalink/test_datalink_kernel inside with SVS_REQUIRE_KERNEL=1.
+# bookworm's kernel lacks gpio-sim, so it is built out of tree from the
+# matching linux-source package (see ../shared/notes/kernel-in-qemu.md).
+#
+#   bash scripts/kernel-tests.sh [BUILD_DIR]     (default build/release)
+#
+# Downloads (~210 MB, once) are cached in $SVS_KERNEL_CACHE (~/.cache/svs-kernel).
+# Exit status: the test binary's, or non-zero if the guest did not report one.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=$(realpath "${1:-build/release}")
+BIN_REL=tests/datalink/test_datalink_kernel
+[[ -x "$BUILD/$BIN_REL" ]] || { echo "kernel-tests: $BUILD/$BIN_REL not built"; exit 1; }
+CACHE=${SVS_KERNEL_CACHE:-$HOME/.cache/svs-kernel}
+start=$(date +%s.%N)
+
+KPKG=$(apt-cache depends linux-image-amd64 | awk '/Depends: linux-image-[0-9]/ {print $2; exit}')
+KVER=${KPKG#linux-image-}
+[[ -n "$KVER" ]] || { echo "kernel-tests: cannot find the kernel version of linux-image-amd64"; exit 1; }
+KDIR=$CACHE/$KVER
+mkdir -p "$KDIR"
+
+SUDO=""; [[ $(id -u) -ne 0 ]] && SUDO=sudo
+if [[ ! -d /usr/src/linux-headers-$KVER ]]; then
+  $SUDO apt-get install -y -qq --no-install-recommends "linux-headers-$KVER" >/dev/null
+fi
+
+# Kernel image and the modules we need.
+if [[ ! -f $KDIR/vmlinuz ]]; then
+  (cd "$CACHE" && ls ${KPKG}_*.deb >/dev/null 2>&1 || apt-get download "$KPKG" >/dev/null 2>&1)
+  rm -rf "$KDIR/fs" && mkdir -p "$KDIR/fs"
+  dpkg-deb --fsys-tarfile "$CACHE"/${KPKG}_*.deb | tar -x -C "$KDIR/fs" --wildcards \
+    './boot/vmlinuz-*' './lib/modules/*/modules.*' \
+    './lib/modules/*/kernel/net/can/*' './lib/modules/*/kernel/drivers/net/can/*' \
+    './lib/modules/*/kernel/fs/configfs/*' './lib/modules/*/kernel/drivers/virtio/*' \
+    './lib/modules/*/kernel/net/9p/*' './lib/modules/*/kernel/fs/9p/*' \
+    './lib/modules/*/kernel/fs/netfs/*' './lib/modules/*/kernel/fs/fscache/*'
+  cp "$KDIR/fs/boot/vmlinuz-$KVER" "$KDIR/vmlinuz"
+fi
+
+# gpio-sim, out of tree, from the matching source (irq_to_desc is not exported).
+GSIM=$KDIR/gpio-sim
+if [[ ! -f $GSIM/gpio-sim.ko ]]; then
+  SRCPKG=$(dpkg-query -W -f='${Depends}' "linux-headers-$KVER" 2>/dev/null | grep -o 'linux-headers-[0-9.]*-common' | head -1 || true)
+  SRCVER=$(echo "$KVER" | grep -o '^[0-9]*\.[0-9]*')
+  (cd "$CACHE" && ls linux-source-${SRCVER}_*.deb >/dev/null 2>&1 || apt-get download "linux-source-$SRCVER" >/dev/null 2>&1)
+  rm -rf "$GSIM" && mkdir -p "$GSIM/src"
+  dpkg-deb --fsys-tarfile "$CACHE"/linux-source-${SRCVER}_*.deb | tar -x -C "$GSIM/src" --wildcards './usr/src/linux-source-*.tar.xz'
+  tar -xJf "$GSIM"/src/usr/src/linux-source-*.tar.xz -C "$GSIM/src" --wildcards --strip-components=1 \
+    '*/drivers/gpio/gpio-sim.c' '*/drivers/gpio/gpiolib.h' '*/kernel/irq/irq_sim.c'
+  cp "$GSIM/src/drivers/gpio/gpio-sim.c" "$GSIM/gpio-sim-main.c"
+  cp "$GSIM/src/drivers/gpio/gpiolib.h" "$GSIM/"
+  sed 's/handle_simple_irq(irq_to_desc(irqnum));/generic_handle_irq(irqnum);/' "$GSIM/src/kernel/irq/irq_sim.c" > "$GSIM/irq_sim.c"
+  grep -q 'generic_handle_irq(irqnum);' "$GSIM/irq_sim.c" || { echo "kernel-tests: irq_sim.c patch did not apply"; exit 1; }
+  printf 'obj-m := gpio-sim.o\ngpio-sim-y := gpio-sim-main.o irq_sim.o\n' > "$GSIM/Kbuild"
+  make -s -C "/usr/src/linux-headers-$KVER" M="$GSIM" modules >"$GSIM/build.log" 2>&1 || { cat "$GSIM/build.log"; exit 1; }
+  : "$SRCPKG"
+fi
+
+# Initramfs: static busybox, our modules (decompressed) in dependency order.
+WORK=$(mktemp -d /tmp/svs-kernel.XXXXXX)
+trap 'rm -rf "$WORK"' EXIT
+MODROOT=$WORK/modroot
+mkdir -p "$MODROOT/lib/modules/$KVER/extra"
+cp -a "$KDIR/fs/lib/modules/$KVER/." "$MODROOT/lib/modules/$KVER/"
+cp "$GSIM/gpio-sim.ko" "$MODROOT/lib/modules/$KVER/extra/"
+depmod -b "$MODROOT" "$KVER"
+R=$WORK/root
+mkdir -p "$R"/{dev,proc,sys,tmp,usr,build,modules}
+cp /bin/busybox "$R/busybox"
+ln -s usr/bin "$R/bin"; ln -s usr/sbin "$R/sbin"; ln -s usr/lib "$R/lib"; ln -s usr/lib64 "$R/lib64"
+n=0
+: > "$R/modules/order"
+while read -r verb path _; do
+  [[ $verb == insmod ]] || continue
+  name=$(basename "$path"); name=${name%.xz}
+  grep -qx "$name" "$R/modules/order.names" 2>/dev/null && continue
+  echo "$name" >> "$R/modules/order.names"
+  if [[ $path == *.xz ]]; then xz -dc "$path" > "$R/modules/$name"; else cp "$path" "$R/modules/$name"; fi
+  echo "$name" >> "$R/modules/order"
+  n=$((n + 1))
+done < <(modprobe -a -d "$MODROOT" -S "$KVER" --show-depends configfs can can-raw can-dev vcan gpio-sim virtio_pci 9pnet_virtio 9p)
+
+cat > "$R/init" <<INIT
+#!/busybox sh
+B=/busybox
+\$B mount -t proc none /proc
+\$B mount -t sysfs none /sys
+\$B mount -t devtmpfs none /dev
+\$B mount -t tmpfs none /tmp
+for m in \$(\$B cat /modules/order); do \$B insmod /modules/\$m || echo "insmod \$m failed"; done
+\$B mount -t 9p -o trans=virtio,version=9p2000.L,msize=512000,ro hostusr /usr
+\$B mount -t 9p -o trans=virtio,version=9p2000.L,msize=512000 build /build
+\$B mount -t configfs none /sys/kernel/config
+/usr/bin/ip link add dev vcan0 type vcan && /usr/bin/ip link set up vcan0
+G=/sys/kernel/config/gpio-sim/chip0
+\$B mkdir \$G \$G/bank0 && echo 8 > \$G/bank0/num_lines && echo 1 > \$G/live
+export SVS_GPIO_SIM_CHIP=\$(\$B cat \$G/bank0/chip_name)
+dev=\$(\$B cat \$G/dev_name)
+sim0=\$(\$B find /sys/devices/platform/\$dev -name sim_gpio0 | \$B head -1)
+export SVS_GPIO_SIM_DIR=\$(\$B dirname "\$sim0")
+export SVS_REQUIRE_KERNEL=1 PATH=/usr/bin:/usr/sbin HOME=/tmp
+echo "guest: kernel \$(\$B uname -r), gpio-sim chip \$SVS_GPIO_SIM_CHIP at \$SVS_GPIO_SIM_DIR"
+/build/$BIN_REL --gtest_color=no
+echo "RESULT=\$?"
+\$B poweroff -f
+INIT
+chmod +x "$R/init"
+(cd "$R" && find . | cpio -o -H newc 2>/dev/null | gzip -1 > "$WORK/initrd.gz")
+
+LOG=$WORK/console.log
+set +e
+timeout 600 qemu-system-x86_64 -m 1024 -smp 2 -nographic -no-reboot -nic none \
+  -kernel "$KDIR/vmlinuz" -initrd "$WORK/initrd.gz" -append 'console=ttyS0 quiet panic=-1' \
+  -virtfs local,path=/usr,mount_tag=hostusr,security_model=none,readonly=on \
+  -virtfs "local,path=$BUILD,mount_tag=build,security_model=none" </dev/null >"$LOG" 2>&1
+qrc=$?
+set -e
+tr -d '\r' < "$LOG" | grep -av '^\s*$' | sed 's/^/  | /' | tail -n 60
+rc=$(grep -ao 'RESULT=[0-9]*' "$LOG" | tail -1 | cut -d= -f2 || true)
+elapsed=$(echo "$(date +%s.%N) - $start" | bc)
+if [[ -z "$rc" ]]; then
+  echo "kernel-tests: the guest reported no result (qemu exit $qrc) after ${elapsed}s"
+  exit 1
+fi
+echo "kernel-tests: $n modules, test exit $rc, ${elapsed}s in all"
+exit "$rc"
