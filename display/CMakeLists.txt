@@ -32,7 +32,7 @@ target_link_libraries(svs_display
           svs_openimageio tomlplusplus::tomlplusplus)
 
 # The program: app/ is its command layer, built on the library.
-add_executable(svs src/app/main.cpp src/app/commands.cpp src/app/scene.cpp)
+add_executable(svs src/app/main.cpp src/app/commands.cpp src/app/scene.cpp src/app/prep.cpp)
 target_include_directories(svs PRIVATE src)
 # Datalink tools: svs monitor, svs record.
 target_sources(svs PRIVATE src/app/monitor.cpp src/app/record.cpp src/app/datalink_options.cpp)

@@ -208,7 +208,7 @@ LodSelection select_lod(const LodTree& tree, const LodView& view, const LodOptio
             const int c = nodes[static_cast<std::size_t>(m)].children[static_cast<std::size_t>(f)];
             if (c < 0 || state[static_cast<std::size_t>(c)] != kRefined) continue;
             // A chunk two or more levels finer touches n.
-            if (!locked[ni] && children_ready(n, false)) {
+            if (!locked[ni] && children_ready(n, true)) {
               state[ni] = kRefined;
               for (const int ch : nodes[ni].children) {
                 if (ch >= 0) evaluate(ch);

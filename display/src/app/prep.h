@@ -1,0 +1,27 @@
+// `svs prep`: DEM files -> terrain tile pyramid (terrain/prep.h), with a
+// progress bar on a terminal and a one-line summary.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace svs::app {
+
+struct PrepArgs {
+  std::vector<std::string> inputs;
+  std::string output;
+  int threads = 0;
+  bool force = false;
+  bool quiet = false;
+};
+
+// Registers the subcommand on app; returns it (check ->parsed()).
+CLI::App* add_prep_command(CLI::App& app, PrepArgs& args);
+
+int command_prep(const PrepArgs& args);
+
+}  // namespace svs::app
