@@ -31,3 +31,13 @@ for preset in "${presets[@]}"; do
   cmake --build --preset "$preset" -j "$(nproc)"
   ctest --preset "$preset" -j "$(nproc)"
 done
+
+# Datalink against a real kernel (SocketCAN vcan0, gpio-sim) under qemu, using
+# the release build's test binary; then every decoder's fuzz target for a
+# bounded time (clang-14 + libFuzzer, build/fuzz). Both fail loudly.
+if [[ " ${presets[*]} " == *" release "* ]]; then
+  echo "== datalink: kernel tests in qemu"
+  bash scripts/kernel-tests.sh build/release
+fi
+echo "== datalink: fuzzing (${SVS_FUZZ_SECONDS:-15} s per target)"
+bash tests/fuzz/fuzz.sh "${SVS_FUZZ_SECONDS:-15}"

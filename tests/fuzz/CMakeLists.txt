@@ -1,0 +1,22 @@
+# Fuzz targets, one per decoder family. With clang (scripts/fuzz.sh configures
+# build/fuzz with clang-14) they are libFuzzer binaries; with GCC each one
+# replays its corpus (corpus/<target>/) as an ordinary test.
+set(SVS_FUZZ_TARGETS gdl90 can xplane flightgear weather fisb candump)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(fuzzers)
+  foreach(t IN LISTS SVS_FUZZ_TARGETS)
+    add_executable(fuzz_${t} fuzz_${t}.cpp)
+    target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${t} PRIVATE svs::datalink)
+    list(APPEND fuzzers fuzz_${t})
+  endforeach()
+  add_custom_target(svs_fuzzers DEPENDS ${fuzzers})
+else()
+  foreach(t IN LISTS SVS_FUZZ_TARGETS)
+    add_executable(fuzz_${t}_corpus fuzz_${t}.cpp replay_main.cpp)
+    target_link_libraries(fuzz_${t}_corpus PRIVATE svs::datalink svs_warnings)
+    add_test(NAME fuzz_corpus.${t} COMMAND fuzz_${t}_corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+    set_tests_properties(fuzz_corpus.${t} PROPERTIES LABELS "datalink;fuzz")
+  endforeach()
+endif()

@@ -1,0 +1,7 @@
+// libFuzzer target: X-Plane DATA datagrams.
+#include "svs/datalink/xplane.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  (void)svs::datalink::xplane_decode({data, size});
+  return 0;
+}

@@ -1,0 +1,25 @@
+// Without libFuzzer (GCC builds): runs a fuzz target over every file of its
+// corpus folders, so the corpus is a regression test in every ctest run.
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
+
+int main(int argc, char** argv) {
+  std::size_t n = 0;
+  for (int i = 1; i < argc; ++i) {
+    for (const auto& e : std::filesystem::recursive_directory_iterator(argv[i])) {
+      if (!e.is_regular_file()) continue;
+      std::ifstream in(e.path(), std::ios::binary);
+      std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+      ++n;
+    }
+  }
+  std::printf("replayed %zu corpus inputs\n", n);
+  return n > 0 ? 0 : 1;
+}
