@@ -29,7 +29,7 @@ target_include_directories(svs_display PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(svs_display
   PUBLIC svs::core svs::terrain svs::symbology glm::glm
   PRIVATE svs_warnings svs::shaders PkgConfig::EGL PkgConfig::GLES PkgConfig::X11
-          svs_openimageio tomlplusplus::tomlplusplus)
+          svs_openimageio tomlplusplus::tomlplusplus spdlog::spdlog)
 
 # The program: app/ is its command layer, built on the library.
 add_executable(svs src/app/main.cpp src/app/commands.cpp src/app/scene.cpp src/app/prep.cpp)

@@ -360,6 +360,12 @@ std::vector<ConfigField> make_fields() {
                    [](auto& c) -> auto& { return c.terrain.dem; }));
   f.push_back(text("terrain", "geoid", "geoid", "GeographicLib geoid .pgm (e.g. egm96-5.pgm); empty = none",
                    [](auto& c) -> auto& { return c.terrain.geoid; }));
+  f.push_back(text("terrain", "pyramid", "pyramid", "tile pyramid from `svs prep`: chunked LOD terrain (overrides dem)",
+                   [](auto& c) -> auto& { return c.terrain.pyramid; }));
+  f.push_back(number("terrain", "tau_px", "tau", 0.25, 16.0, "LOD screen-space error bound, pixels",
+                     [](auto& c) -> auto& { return c.terrain.tau_px; }));
+  f.push_back(integer("terrain", "cache_mb", "cache-mb", 8, 65536, "LOD tile cache budget, MiB",
+                      [](auto& c) -> auto& { return c.terrain.cache_mb; }));
   f.push_back(number("terrain", "radius_m", "radius", 1000.0, 300000.0, "half side of the meshed window, metres",
                      [](auto& c) -> auto& { return c.terrain.radius_m; }));
   f.push_back(integer("terrain", "max_triangles", "max-triangles", 2, 50000000, "terrain mesh triangle budget",

@@ -16,11 +16,17 @@
 #include "passes/grid_pass.h"
 #include "passes/overlay_pass.h"
 #include "passes/shading_pass.h"
+#include "passes/terrain_lod_pass.h"
 #include "passes/terrain_pass.h"
 #include "passes/volumetric_pass.h"
 #include "svs/core/clock.h"
 #include "svs/display/atmosphere.h"
+#include "svs/terrain/lod_selector.h"
+#include "svs/terrain/pyramid.h"
+#include "svs/terrain/tile_pager.h"
 #include "terrain_vertices.h"
+
+#include <spdlog/spdlog.h>
 
 namespace svs::display {
 
@@ -51,6 +57,18 @@ struct Renderer::Impl {
   Platform* platform = nullptr;
   std::optional<GBuffer> gbuffer;
   std::optional<TerrainPass> terrain;
+  // Chunked LOD (set_terrain_pyramid); when present it replaces the grid mesh.
+  struct Lod {
+    std::shared_ptr<const terrain::Pyramid> pyramid;
+    std::optional<terrain::LodTree> tree;
+    std::unique_ptr<terrain::TilePager> pager;
+    std::optional<TerrainLodPass> pass;
+    LodSettings settings;
+    std::optional<glm::dvec3> last_eye;
+    std::size_t failures_total = 0;
+  };
+  std::unique_ptr<Lod> lod;
+  void draw_lod(const Camera& camera, double eye_height_m, RenderStats& stats);
   std::optional<OverlayPass> overlay;
   std::vector<std::unique_ptr<PostPass>> passes;  // every known pass, by name
   gl::Program present_program;
@@ -87,6 +105,47 @@ struct Renderer::Impl {
     atmosphere_built = wanted;
   }
 };
+
+// One frame of chunked LOD into the bound G-buffer: select against the camera,
+// page what is missing (plus where the eye is heading), draw what is resident.
+void Renderer::Impl::draw_lod(const Camera& camera, double eye_height_m, RenderStats& stats) {
+  Lod& l = *lod;
+  terrain::TilePager& pager = *l.pager;
+  pager.begin_frame();
+  const terrain::LodView view = make_lod_view(camera);
+  const terrain::LodOptions options{l.settings.tau_px, true};
+  const terrain::LodSelection selection = terrain::select_lod(
+      *l.tree, view, options, [&](const terrain::TileKey& k) { return pager.acquire(k) != nullptr; });
+  // Velocity from successive eye positions: prefetch where the aircraft will be.
+  terrain::LodView ahead = view;
+  if (l.last_eye) ahead.eye_enu += (view.eye_enu - *l.last_eye) * l.settings.prefetch_frames;
+  l.last_eye = view.eye_enu;
+  ahead.cull = false;
+  pager.request(selection.missing, terrain::wanted_tiles(*l.tree, ahead, options));
+  for (const auto& failure : pager.take_failures()) {
+    ++stats.tile_failures;
+    ++l.failures_total;
+    spdlog::error("terrain tile {} unusable, its parent is drawn instead: {}", failure.key.to_string(),
+                  failure.message);
+  }
+  TerrainLodLighting lighting;
+  lighting.sun_azimuth_deg = settings.shading.sun_azimuth_deg;
+  lighting.sun_elevation_deg = settings.shading.sun_elevation_deg;
+  lighting.ambient = settings.shading.ambient;
+  TerrainLodDrawParams params;
+  params.tau_px = l.settings.tau_px;
+  const auto& c = settings.colouring;
+  const TerrainLodDrawStats drawn = l.pass->draw(camera, lighting, selection, pager, params, [&](GLuint program) {
+    glUniform1i(glGetUniformLocation(program, "u_scheme"), static_cast<int>(c.scheme));
+    glUniform1f(glGetUniformLocation(program, "u_aircraft_height_m"), static_cast<float>(eye_height_m));
+    glUniform1f(glGetUniformLocation(program, "u_red_below_m"), static_cast<float>(c.red_below_ft * 0.3048));
+    glUniform1f(glGetUniformLocation(program, "u_yellow_below_m"), static_cast<float>(c.yellow_below_ft * 0.3048));
+  });
+  l.pass->release_unused();
+  stats.triangles = drawn.triangles;
+  stats.chunks = drawn.chunks;
+  stats.chunks_missing = selection.missing.size() + drawn.not_uploaded;
+}
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::~Renderer() = default;
@@ -125,6 +184,30 @@ Status Renderer::set_terrain(const terrain::GridMesh& mesh, const terrain::Local
   impl_->scene_origin = frame.origin();
   const std::vector<TerrainVertex> vertices = build_terrain_vertices(mesh, frame, horizon_dem);
   return impl_->terrain->upload(vertices, mesh.indices, mesh.mesh_origin_enu);
+}
+
+Status Renderer::set_terrain_pyramid(const std::string& path, const terrain::LocalFrame& frame,
+                                     const terrain::GeoidModel* geoid, const LodSettings& settings) {
+  auto pyramid = terrain::Pyramid::open(path);
+  if (!pyramid) return pyramid.error();
+  auto lod = std::make_unique<Impl::Lod>();
+  lod->pyramid = std::make_shared<const terrain::Pyramid>(std::move(*pyramid));
+  lod->tree.emplace(terrain::LodTree::build(*lod->pyramid, frame, geoid));
+  terrain::TilePagerOptions options;
+  options.cache_budget_bytes = settings.cache_bytes;
+  options.geoid = geoid;
+  lod->pager = std::make_unique<terrain::TilePager>(lod->pyramid, frame, options);
+  auto pass = TerrainLodPass::create("gbuffer_terrain.frag");
+  if (!pass) return pass.error();
+  lod->pass.emplace(std::move(*pass));
+  lod->settings = settings;
+  impl_->scene_origin = frame.origin();
+  impl_->lod = std::move(lod);
+  return {};
+}
+
+void Renderer::wait_for_paging() {
+  if (impl_->lod) impl_->lod->pager->wait_idle();
 }
 
 void Renderer::set_settings(const RenderSettings& settings) { impl_->settings = settings; }
@@ -169,7 +252,11 @@ Result<RenderStats> Renderer::render(const Camera& camera, const symbology::Over
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const GLfloat sky_position[4] = {0.0f, 0.0f, 0.0f, kSkyDepth};  // shaders/common/gbuffer.glsl
   glClearBufferfv(GL_COLOR, kPosition, sky_position);
-  if (draw_terrain) stats.triangles = m.terrain->draw(camera, settings, frame.sun_direction, eye_height_m);
+  if (draw_terrain && m.lod) {
+    m.draw_lod(camera, eye_height_m, stats);
+  } else if (draw_terrain) {
+    stats.triangles = m.terrain->draw(camera, settings, frame.sun_direction, eye_height_m);
+  }
   lap("gbuffer");
 
   int source = -1;  // -1: nothing yet

@@ -56,6 +56,18 @@ symbology::Overlay attitude_overlay(const display::Camera& camera, bool valid) {
   return symbology::make_attitude_overlay(view);
 }
 
+// One complete frame for tools: a chunked-LOD terrain pages in asynchronously,
+// so render until nothing the view wants is missing.
+Result<display::RenderStats> render_complete(display::Renderer& renderer, const display::Camera& camera,
+                                             const symbology::Overlay* overlay) {
+  auto stats = renderer.render(camera, overlay);
+  for (int round = 0; stats && stats->chunks_missing > 0 && round < 32; ++round) {
+    renderer.wait_for_paging();
+    stats = renderer.render(camera, overlay);
+  }
+  return stats;
+}
+
 int fail(const Error& e) {
   std::fprintf(stderr, "svs: error: %s\n", e.message.c_str());
   return 1;
@@ -69,10 +81,10 @@ int command_render(const display::Config& cfg) {
   auto session = open_session(cfg, /*window=*/false);
   if (!session) return fail(session.error());
   auto& renderer = *session->renderer;
-  if (Status s = renderer.set_terrain(scene->mesh, *scene->frame, &scene->dem); !s) return fail(s.error());
+  if (Status s = attach_terrain(renderer, *scene, cfg); !s) return fail(s.error());
   const display::Camera camera = make_camera(*scene, cfg);
   const symbology::Overlay overlay = attitude_overlay(camera, true);
-  auto stats = renderer.render(camera, &overlay);
+  auto stats = render_complete(renderer, camera, &overlay);
   if (!stats) return fail(stats.error());
   renderer.finish();
   auto image = renderer.read_frame();
@@ -90,7 +102,7 @@ int command_gallery(const display::Config& cfg, const std::string& out_dir) {
   auto session = open_session(cfg, /*window=*/false);
   if (!session) return fail(session.error());
   auto& renderer = *session->renderer;
-  if (Status s = renderer.set_terrain(scene->mesh, *scene->frame, &scene->dem); !s) return fail(s.error());
+  if (Status s = attach_terrain(renderer, *scene, cfg); !s) return fail(s.error());
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) return fail(make_error(ErrorCode::kIo, "cannot create " + out_dir + ": " + ec.message()));
@@ -100,7 +112,7 @@ int command_gallery(const display::Config& cfg, const std::string& out_dir) {
     const display::Camera camera = make_camera(*scene, entry_cfg);
     const symbology::Overlay overlay = attitude_overlay(camera, true);
     renderer.set_settings(entry.settings);
-    auto stats = renderer.render(camera, &overlay);
+    auto stats = render_complete(renderer, camera, &overlay);
     if (!stats) return fail(stats.error());
     renderer.finish();
     auto image = renderer.read_frame();
@@ -118,7 +130,7 @@ int command_run(const display::Config& cfg) {
   auto session = open_session(cfg, cfg.run.window);
   if (!session) return fail(session.error());
   auto& renderer = *session->renderer;
-  if (Status s = renderer.set_terrain(scene->mesh, *scene->frame, &scene->dem); !s) return fail(s.error());
+  if (Status s = attach_terrain(renderer, *scene, cfg); !s) return fail(s.error());
   std::printf("svs run: %s, mesh %zu triangles (stride %d) built in %.1f ms, %lld frames at %.0f Hz, %s\n",
               scene->dem.source.c_str(), scene->mesh.triangle_count(), scene->mesh.stride,
               scene->mesh_build_ms, static_cast<long long>(cfg.run.frames), cfg.run.rate_hz,
@@ -189,7 +201,7 @@ int command_run(const display::Config& cfg) {
     }
     if (!session->platform->poll_events()) break;  // window closed
     // Keep the aircraft inside the inner half of the meshed window.
-    if (glm::length(glm::dvec2(camera.eye_enu() - mesh_centre)) > cfg.terrain.radius_m / 2.0) {
+    if (!scene->uses_pyramid(cfg) && glm::length(glm::dvec2(camera.eye_enu() - mesh_centre)) > cfg.terrain.radius_m / 2.0) {
       if (Status s = remesh(*scene, cfg, camera.pose().lat_deg, camera.pose().lon_deg); !s) return fail(s.error());
       if (Status s = renderer.set_terrain(scene->mesh, *scene->frame, &scene->dem); !s) return fail(s.error());
       mesh_centre = camera.eye_enu();

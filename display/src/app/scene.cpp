@@ -23,10 +23,22 @@ Status remesh(Scene& scene, const display::Config& cfg, double lat_deg, double l
   return {};
 }
 
+Status attach_terrain(display::Renderer& renderer, const Scene& scene, const display::Config& cfg) {
+  if (scene.uses_pyramid(cfg)) {
+    display::LodSettings lod;
+    lod.tau_px = cfg.terrain.tau_px;
+    lod.cache_bytes = static_cast<std::size_t>(cfg.terrain.cache_mb) << 20;
+    return renderer.set_terrain_pyramid(cfg.terrain.pyramid, *scene.frame, scene.geoid ? &*scene.geoid : nullptr, lod);
+  }
+  return renderer.set_terrain(scene.mesh, *scene.frame, &scene.dem);
+}
+
 Result<Scene> load_scene(const display::Config& cfg) {
   Scene scene;
   const TimePoint t0 = Clock::now();
-  if (cfg.terrain.dem.empty()) {
+  if (!cfg.terrain.pyramid.empty()) {
+    scene.dem.source = cfg.terrain.pyramid;  // the renderer pages the pyramid itself
+  } else if (cfg.terrain.dem.empty()) {
     terrain::ProceduralParams params;
     params.seed = static_cast<std::uint32_t>(cfg.terrain.procedural_seed);
     params.lat_center_deg = cfg.camera.lat_deg;
@@ -51,7 +63,9 @@ Result<Scene> load_scene(const display::Config& cfg) {
   }
   scene.frame = std::make_unique<terrain::LocalFrame>(
       terrain::Geodetic{cfg.camera.lat_deg, cfg.camera.lon_deg, 0.0});
-  if (Status s = remesh(scene, cfg, cfg.camera.lat_deg, cfg.camera.lon_deg); !s) return s.error();
+  if (!scene.uses_pyramid(cfg)) {
+    if (Status s = remesh(scene, cfg, cfg.camera.lat_deg, cfg.camera.lon_deg); !s) return s.error();
+  }
   return scene;
 }
 

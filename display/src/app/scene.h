@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "svs/display/config.h"
+#include "svs/display/renderer.h"
 #include "svs/terrain/dem.h"
 #include "svs/terrain/geodesy.h"
 #include "svs/terrain/grid_mesh.h"
@@ -18,7 +19,11 @@ struct Scene {
   terrain::GridMesh mesh;
   double mesh_build_ms = 0.0;
   double dem_load_ms = 0.0;
+  bool uses_pyramid(const display::Config& cfg) const { return !cfg.terrain.pyramid.empty(); }
 };
+
+// Hands the scene's terrain to the renderer: the pyramid's chunked LOD, or the grid mesh.
+Status attach_terrain(display::Renderer& renderer, const Scene& scene, const display::Config& cfg);
 
 // Loads the DEM (or makes the procedural terrain), the geoid when configured,
 // and meshes the window around the camera. Errors name the file.

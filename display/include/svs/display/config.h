@@ -19,6 +19,9 @@ namespace svs::display {
 struct TerrainConfig {
   std::string dem;              // DEM file (.hgt / .tif); empty = built-in procedural terrain
   std::string geoid;            // GeographicLib .pgm geoid; empty = heights taken as ellipsoidal
+  std::string pyramid;          // `svs prep` tile pyramid: chunked LOD instead of the DEM grid mesh
+  double tau_px = 1.0;          // LOD screen-space error bound, pixels
+  std::int64_t cache_mb = 192;  // LOD tile cache budget
   double radius_m = 40000.0;    // half side of the meshed window around the camera
   std::int64_t max_triangles = 200000;  // mesh budget (see README: llvmpipe at 30 Hz)
   std::int64_t procedural_seed = 7;

@@ -24,9 +24,19 @@
 
 namespace svs::display {
 
+// Chunked-LOD terrain from a `svs prep` pyramid (docs/formats/terrain-pyramid.md).
+struct LodSettings {
+  double tau_px = 1.0;                      // screen-space error bound (Ulrich), pixels
+  std::size_t cache_bytes = 192u << 20;     // pager's LRU budget
+  double prefetch_frames = 45.0;            // prefetch where the eye will be this many frames ahead
+};
+
 struct RenderStats {
   std::size_t triangles = 0;
   std::size_t overlay_segments = 0;
+  std::size_t chunks = 0;          // LOD terrain: chunks drawn
+  std::size_t chunks_missing = 0;  // LOD terrain: wanted but not yet resident (parents drawn)
+  std::size_t tile_failures = 0;   // LOD terrain: corrupt/unreadable tiles reported this frame
   // With RenderSettings::profile_passes: milliseconds per pass (glFinish after each).
   std::vector<std::pair<std::string, double>> pass_ms;
 };
@@ -55,6 +65,15 @@ class Renderer {
   // horizon_dem (may be null) is searched for horizon angles (AO, shadows).
   Status set_terrain(const terrain::GridMesh& mesh, const terrain::LocalFrame& frame,
                      const terrain::DemGrid* horizon_dem);
+  // Replaces the terrain by the chunked LOD of a tile pyramid: per frame the
+  // quadtree is selected against the camera (error ≤ tau on screen) and tiles
+  // page in on a background thread; the frame never waits for the disk.
+  // geoid may be null and must outlive the renderer.
+  Status set_terrain_pyramid(const std::string& path, const terrain::LocalFrame& frame,
+                             const terrain::GeoidModel* geoid, const LodSettings& lod);
+  // Blocks until the LOD pager has loaded everything requested so far (tools
+  // and tests that want a complete frame; the frame loop never calls it).
+  void wait_for_paging();
   void set_settings(const RenderSettings& settings);
   const RenderSettings& settings() const;
 
