@@ -347,6 +347,25 @@ void add_render_fields(std::vector<ConfigField>& f) {
                                    [](auto& c) -> auto& { return c.render.volumetric.samples; }));
   f.push_back(number("volumetric", "decay", "", 0.5, 1.0, "per-sample weight decay",
                      [](auto& c) -> auto& { return c.render.volumetric.decay; }));
+  // [discretes]
+  f.push_back(boolean("discretes", "enabled", "", "use GPIO discretes (libgpiod)",
+                      [](auto& c) -> auto& { return c.discretes.enabled; }));
+  f.push_back(text("discretes", "chip", "gpio-chip", "GPIO chip: name, /dev path, label or number",
+                   [](auto& c) -> auto& { return c.discretes.chip; }));
+  f.push_back(text("discretes", "heartbeat_line", "heartbeat-line", "output toggled once per presented frame",
+                   [](auto& c) -> auto& { return c.discretes.heartbeat_line; }));
+  f.push_back(text("discretes", "fault_line", "fault-line", "output set while the display is degraded",
+                   [](auto& c) -> auto& { return c.discretes.fault_line; }));
+  f.push_back(text("discretes", "svs_enable_line", "", "input: low removes the synthetic terrain",
+                   [](auto& c) -> auto& { return c.discretes.svs_enable_line; }));
+  f.push_back(text("discretes", "declutter_line", "", "input: declutter step",
+                   [](auto& c) -> auto& { return c.discretes.declutter_line; }));
+  f.push_back(text("discretes", "day_night_line", "", "input: night",
+                   [](auto& c) -> auto& { return c.discretes.day_night_line; }));
+  f.push_back(number("discretes", "debounce_s", "", 0.0, 1.0, "input debounce, seconds",
+                     [](auto& c) -> auto& { return c.discretes.debounce_s; }));
+  f.push_back(boolean("discretes", "active_low", "", "inputs are active low",
+                      [](auto& c) -> auto& { return c.discretes.active_low; }));
   // [passes]
   f.push_back(pass_order());
   f.push_back(boolean("passes", "profile", "", "time every pass (glFinish after each)",
@@ -476,7 +495,7 @@ Status load_config_text(const std::string& text, const std::string& name, Config
     if (table == nullptr) {
       return make_error(ErrorCode::kConfig, name + ": top-level key '" + section +
                                                 "' is not a table; expected one of [terrain] [camera] "
-                                                "[view] [sun] [shading] [colouring] [edges] [grid] [fog] [aerial] [dof] [volumetric] [passes] [run] [render]");
+                                                "[discretes] [view] [sun] [shading] [colouring] [edges] [grid] [fog] [aerial] [dof] [volumetric] [passes] [run] [render]");
     }
     for (const auto& [key_key, node] : *table) {
       const std::string key(key_key.str());

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/scene.h"
+#include "svs/datalink/discretes.h"
 #include "svs/datalink/state_store.h"
 #include "svs/display/camera.h"
 #include "svs/display/frame_clock.h"
@@ -140,6 +141,29 @@ int command_run(const display::Config& cfg) {
   std::filesystem::create_directories(cfg.run.output_dir, ec);
   if (ec) return fail(make_error(ErrorCode::kIo, "cannot create " + cfg.run.output_dir + ": " + ec.message()));
 
+  // GPIO discretes: a failure to open them is reported and the display runs without.
+  std::unique_ptr<datalink::Discretes> discretes;
+  std::size_t discrete_errors = 0;
+  if (cfg.discretes.enabled) {
+    datalink::DiscretesConfig dc;
+    dc.chip = cfg.discretes.chip;
+    dc.heartbeat_line = cfg.discretes.heartbeat_line;
+    dc.fault_line = cfg.discretes.fault_line;
+    dc.svs_enable_line = cfg.discretes.svs_enable_line;
+    dc.declutter_line = cfg.discretes.declutter_line;
+    dc.day_night_line = cfg.discretes.day_night_line;
+    dc.debounce_s = cfg.discretes.debounce_s;
+    dc.active_low = cfg.discretes.active_low;
+    auto opened = datalink::Discretes::open(dc);
+    if (opened) {
+      discretes = std::move(*opened);
+    } else {
+      ++discrete_errors;
+      std::fprintf(stderr, "svs: warning: GPIO discretes unavailable: %s\n", opened.error().message.c_str());
+    }
+  }
+  bool svs_enabled = true;
+
   display::Camera camera = make_camera(*scene, cfg);
   sim::ScriptedFlightParams flight_params;
   flight_params.start = {cfg.camera.lat_deg, cfg.camera.lon_deg, cfg.camera.altitude_ft_msl};
@@ -175,6 +199,11 @@ int command_run(const display::Config& cfg) {
       store.publish_attitude({cfg.camera.heading_deg, cfg.camera.pitch_deg, cfg.camera.roll_deg}, start, Clock::now());
     }
     const datalink::OwnshipSnapshot snap = store.snapshot(Clock::now());
+    if (discretes) {
+      auto inputs = discretes->poll(Clock::now());
+      if (inputs && inputs->svs_enable) svs_enabled = *inputs->svs_enable;
+      if (!inputs) ++discrete_errors;
+    }
     const bool pose_valid = snap.position.usable() && snap.attitude.usable();
     if (pose_valid) {
       camera.set_pose({snap.position.value.lat_deg, snap.position.value.lon_deg,
@@ -182,7 +211,7 @@ int command_run(const display::Config& cfg) {
                        snap.attitude.value.pitch_deg, snap.attitude.value.roll_deg});
     }
     const symbology::Overlay overlay = attitude_overlay(camera, snap.attitude.usable());
-    auto stats = renderer.render(camera, &overlay, pose_valid);
+    auto stats = renderer.render(camera, &overlay, pose_valid && svs_enabled);
     if (!stats) return fail(stats.error());
     renderer.finish();
     const display::FrameRecord& record = clock.end_frame();
@@ -191,6 +220,11 @@ int command_run(const display::Config& cfg) {
                    1000.0 / cfg.run.rate_hz);
     }
     if (Status s = renderer.present(); !s) return fail(s.error());
+    if (discretes) {
+      // Heartbeat per presented frame; the fault line follows a degraded frame.
+      if (!discretes->frame_presented()) ++discrete_errors;
+      if (!discretes->set_fault(!record.deadline_met || !pose_valid)) ++discrete_errors;
+    }
     if (cfg.run.capture_every > 0 && k % cfg.run.capture_every == 0) {
       auto image = renderer.read_frame();
       if (!image) return fail(image.error());
@@ -213,9 +247,10 @@ int command_run(const display::Config& cfg) {
   std::printf("svs run: %s\n", display::format_summary(summary).c_str());
   char numbers[256];
   std::snprintf(numbers, sizeof numbers,
-                "\"width_px\": %lld, \"height_px\": %lld, \"triangles\": %zu, \"stride\": %d, \"remeshes\": %zu",
+                "\"width_px\": %lld, \"height_px\": %lld, \"triangles\": %zu, \"stride\": %d, \"remeshes\": %zu, "
+                "\"discrete_errors\": %zu",
                 static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
-                scene->mesh.triangle_count(), scene->mesh.stride, remeshes);
+                scene->mesh.triangle_count(), scene->mesh.stride, remeshes, discrete_errors);
   const std::string context = "{\"platform\": " + display::json_string(display::to_string(session->platform->kind())) +
                               ", \"gl\": " + display::json_string(session->platform->gl_description()) + ", " +
                               numbers + ", \"dem\": " + display::json_string(scene->dem.source) + "}";

@@ -43,8 +43,22 @@ struct RunConfig {
   bool scripted_flight = true;  // fly the built-in scripted path from the camera pose
 };
 
+// GPIO discretes (libgpiod): names or offsets of lines on one chip; empty = not wired.
+struct DiscretesSettings {
+  bool enabled = false;
+  std::string chip = "gpiochip0";
+  std::string heartbeat_line;   // output: toggled once per presented frame
+  std::string fault_line;       // output: set while the display is degraded (deadline missed, pose invalid)
+  std::string svs_enable_line;  // input: low removes the synthetic terrain
+  std::string declutter_line;   // input: declutter step (counted)
+  std::string day_night_line;   // input: night
+  double debounce_s = 0.02;
+  bool active_low = false;
+};
+
 struct Config {
   TerrainConfig terrain;
+  DiscretesSettings discretes;
   ViewConfig view;
   RenderSettings render;  // [sun] [shading] [colouring] [edges] [grid] [fog] [aerial] [dof] [volumetric] [passes]
   AircraftPose camera{46.42, 7.87, 12000.0, 60.0, -4.0, 0.0};  // above the demo terrain's 3200 m peaks
