@@ -23,6 +23,38 @@ constexpr int kW = 256;
 constexpr int kH = 192;
 const std::string kGoldenDir = std::string(SVS_SOURCE_DIR) + "/tests/display/golden/gallery/";
 
+// Largest channel difference of pixel i, 0..255.
+int diff_at(const Image& a, const Image& b, std::size_t i) {
+  int d = 0;
+  for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.rgba[i * 4 + c]) - int(b.rgba[i * 4 + c])));
+  return d;
+}
+
+bool is_surface(const FloatImage& layer, std::size_t i) { return layer.values[i] == 1.0f || layer.values[i] == 2.0f; }
+
+// Mean pixel difference on terrain nearer than 4 km and farther than 15 km.
+struct NearFar {
+  double near_mean = 0.0, far_mean = 0.0;
+  std::size_t near_n = 0, far_n = 0;
+};
+NearFar near_far_difference(const Image& on, const Image& off, const FloatImage& distance, const FloatImage& layer) {
+  NearFar r;
+  for (std::size_t i = 0; i < layer.values.size(); ++i) {
+    if (!is_surface(layer, i)) continue;
+    if (distance.values[i] < 4000.0f) {
+      r.near_mean += diff_at(on, off, i);
+      ++r.near_n;
+    } else if (distance.values[i] > 15000.0f) {
+      r.far_mean += diff_at(on, off, i);
+      ++r.far_n;
+    }
+  }
+  if (r.near_n > 0) r.near_mean /= static_cast<double>(r.near_n);
+  if (r.far_n > 0) r.far_mean /= static_cast<double>(r.far_n);
+  return r;
+}
+
+
 struct World {
   std::unique_ptr<Platform> platform;
   std::unique_ptr<Renderer> renderer;
@@ -72,40 +104,20 @@ class RenderingMethods : public ::testing::Test {
     return {};
   }
 
+  // The method changes far terrain (> 15 km) more than twice as much as near (< 4 km).
+  static void expect_grows_with_distance(const std::string& method) {
+    const Image off = render(entry("distance_no_cue").settings);
+    const Image on = render(entry(method).settings);
+    const NearFar d =
+        near_far_difference(on, off, gbuffer(GBufferQuantity::kDistance), gbuffer(GBufferQuantity::kLayer));
+    ASSERT_GT(d.near_n, 100u);
+    ASSERT_GT(d.far_n, 100u);
+    EXPECT_GT(d.far_mean, 2.0 * d.near_mean + 5.0) << method << ": near " << d.near_mean << ", far " << d.far_mean;
+  }
+
   static World* world_;
 };
 World* RenderingMethods::world_ = nullptr;
-
-// Largest channel difference of pixel i, 0..255.
-int diff_at(const Image& a, const Image& b, std::size_t i) {
-  int d = 0;
-  for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.rgba[i * 4 + c]) - int(b.rgba[i * 4 + c])));
-  return d;
-}
-
-bool is_surface(const FloatImage& layer, std::size_t i) { return layer.values[i] == 1.0f || layer.values[i] == 2.0f; }
-
-// Mean pixel difference on terrain nearer than 4 km and farther than 15 km.
-struct NearFar {
-  double near_mean = 0.0, far_mean = 0.0;
-  std::size_t near_n = 0, far_n = 0;
-};
-NearFar near_far_difference(const Image& on, const Image& off, const FloatImage& distance, const FloatImage& layer) {
-  NearFar r;
-  for (std::size_t i = 0; i < layer.values.size(); ++i) {
-    if (!is_surface(layer, i)) continue;
-    if (distance.values[i] < 4000.0f) {
-      r.near_mean += diff_at(on, off, i);
-      ++r.near_n;
-    } else if (distance.values[i] > 15000.0f) {
-      r.far_mean += diff_at(on, off, i);
-      ++r.far_n;
-    }
-  }
-  if (r.near_n > 0) r.near_mean /= static_cast<double>(r.near_n);
-  if (r.far_n > 0) r.far_mean /= static_cast<double>(r.far_n);
-  return r;
-}
 
 }  // namespace
 
@@ -192,16 +204,7 @@ TEST_F(RenderingMethods, RelativeAltitudeRedLiesWhereTerrainIsAboveTheAircraft) 
   EXPECT_GE(high_red, high * 9 / 10) << high_red << " of " << high << " terrain pixels above the aircraft are red";
 }
 
-TEST_F(RenderingMethods, AerialPerspectiveGrowsWithDistance) {
-  const Image off = render(entry("distance_no_cue").settings);
-  const Image on = render(entry("distance_aerial").settings);
-  const FloatImage distance = gbuffer(GBufferQuantity::kDistance);
-  const FloatImage layer = gbuffer(GBufferQuantity::kLayer);
-  const NearFar d = near_far_difference(on, off, distance, layer);
-  ASSERT_GT(d.near_n, 100u);
-  ASSERT_GT(d.far_n, 100u);
-  EXPECT_GT(d.far_mean, 2.0 * d.near_mean + 5.0) << "near " << d.near_mean << ", far " << d.far_mean;
-}
+TEST_F(RenderingMethods, AerialPerspectiveGrowsWithDistance) { expect_grows_with_distance("distance_aerial"); }
 
 TEST_F(RenderingMethods, SilhouettesLieOnDepthDiscontinuities) {
   const Image off = render(entry("distance_no_cue").settings);
@@ -255,16 +258,7 @@ TEST_F(RenderingMethods, DepthOfFieldKeepsTheFocusRangeSharp) {
   EXPECT_GT(blurred_changed, blurred / 4);
 }
 
-TEST_F(RenderingMethods, FogThickensWithDistance) {
-  const Image off = render(entry("distance_no_cue").settings);
-  const Image on = render(entry("distance_fog").settings);
-  const FloatImage distance = gbuffer(GBufferQuantity::kDistance);
-  const FloatImage layer = gbuffer(GBufferQuantity::kLayer);
-  const NearFar d = near_far_difference(on, off, distance, layer);
-  ASSERT_GT(d.near_n, 100u);
-  ASSERT_GT(d.far_n, 100u);
-  EXPECT_GT(d.far_mean, 2.0 * d.near_mean + 5.0) << "near " << d.near_mean << ", far " << d.far_mean;
-}
+TEST_F(RenderingMethods, FogThickensWithDistance) { expect_grows_with_distance("distance_fog"); }
 
 TEST_F(RenderingMethods, VolumetricLightActsOnlyWithTheSunAhead) {
   GalleryEntry ahead = entry("distance_volumetric");

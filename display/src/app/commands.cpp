@@ -74,52 +74,61 @@ int fail(const Error& e) {
   return 1;
 }
 
+// Scene + headless session with the terrain attached: what render and gallery share.
+struct Tool {
+  Scene scene;
+  Session session;
+};
+
+Result<Tool> open_tool(const display::Config& cfg) {
+  auto scene = load_scene(cfg);
+  if (!scene) return scene.error();
+  auto session = open_session(cfg, /*window=*/false);
+  if (!session) return session.error();
+  if (Status s = attach_terrain(*session->renderer, *scene, cfg); !s) return s.error();
+  return Tool{std::move(*scene), std::move(*session)};
+}
+
+// Renders one complete frame and writes it to path.
+Result<display::RenderStats> capture(display::Renderer& renderer, const display::Camera& camera,
+                                     const std::string& path) {
+  const symbology::Overlay overlay = attitude_overlay(camera, true);
+  auto stats = render_complete(renderer, camera, &overlay);
+  if (!stats) return stats.error();
+  renderer.finish();
+  auto image = renderer.read_frame();
+  if (!image) return image.error();
+  if (Status s = display::write_image(path, *image); !s) return s.error();
+  return stats;
+}
+
 }  // namespace
 
 int command_render(const display::Config& cfg) {
-  auto scene = load_scene(cfg);
-  if (!scene) return fail(scene.error());
-  auto session = open_session(cfg, /*window=*/false);
-  if (!session) return fail(session.error());
-  auto& renderer = *session->renderer;
-  if (Status s = attach_terrain(renderer, *scene, cfg); !s) return fail(s.error());
-  const display::Camera camera = make_camera(*scene, cfg);
-  const symbology::Overlay overlay = attitude_overlay(camera, true);
-  auto stats = render_complete(renderer, camera, &overlay);
+  auto tool = open_tool(cfg);
+  if (!tool) return fail(tool.error());
+  const display::Camera camera = make_camera(tool->scene, cfg);
+  auto stats = capture(*tool->session.renderer, camera, cfg.render_output);
   if (!stats) return fail(stats.error());
-  renderer.finish();
-  auto image = renderer.read_frame();
-  if (!image) return fail(image.error());
-  if (Status s = display::write_image(cfg.render_output, *image); !s) return fail(s.error());
   std::printf("svs render: %s (%lldx%lld, %zu triangles, stride %d, DEM %s)\n", cfg.render_output.c_str(),
               static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
-              stats->triangles, scene->mesh.stride, scene->dem.source.c_str());
+              stats->triangles, tool->scene.mesh.stride, tool->scene.dem.source.c_str());
   return 0;
 }
 
 int command_gallery(const display::Config& cfg, const std::string& out_dir) {
-  auto scene = load_scene(cfg);
-  if (!scene) return fail(scene.error());
-  auto session = open_session(cfg, /*window=*/false);
-  if (!session) return fail(session.error());
-  auto& renderer = *session->renderer;
-  if (Status s = attach_terrain(renderer, *scene, cfg); !s) return fail(s.error());
+  auto tool = open_tool(cfg);
+  if (!tool) return fail(tool.error());
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) return fail(make_error(ErrorCode::kIo, "cannot create " + out_dir + ": " + ec.message()));
   for (const auto& entry : display::gallery_entries(cfg.camera, cfg.render)) {
     display::Config entry_cfg = cfg;
     entry_cfg.camera = entry.pose;
-    const display::Camera camera = make_camera(*scene, entry_cfg);
-    const symbology::Overlay overlay = attitude_overlay(camera, true);
-    renderer.set_settings(entry.settings);
-    auto stats = render_complete(renderer, camera, &overlay);
-    if (!stats) return fail(stats.error());
-    renderer.finish();
-    auto image = renderer.read_frame();
-    if (!image) return fail(image.error());
+    tool->session.renderer->set_settings(entry.settings);
     const std::string path = (std::filesystem::path(out_dir) / (entry.name + ".png")).string();
-    if (Status s = display::write_image(path, *image); !s) return fail(s.error());
+    auto stats = capture(*tool->session.renderer, make_camera(tool->scene, entry_cfg), path);
+    if (!stats) return fail(stats.error());
     std::printf("svs gallery: %-40s %s\n", path.c_str(), entry.description.c_str());
   }
   return 0;
