@@ -7,3 +7,11 @@ svs_add_test(test_datalink
 
 # Needs SocketCAN (vcan0) and gpio-sim: skips here, runs inside qemu (scripts/kernel-tests.sh).
 svs_add_test(test_datalink_kernel SOURCES test_kernel.cpp LIBS svs::datalink LABELS "datalink;kernel")
+
+# svs monitor end to end: loopback UDP (bash /dev/udp) and a candump log.
+add_test(NAME Svs.MonitorShowsXPlaneStateFromLoopbackUdp
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/monitor_udp.sh $<TARGET_FILE:svs>)
+add_test(NAME Svs.MonitorDecodesCanAerospaceCandumpLog
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/monitor_candump.sh $<TARGET_FILE:svs>)
+set_tests_properties(Svs.MonitorShowsXPlaneStateFromLoopbackUdp Svs.MonitorDecodesCanAerospaceCandumpLog
+  PROPERTIES LABELS "cli;datalink" PASS_REGULAR_EXPRESSION "monitor_(udp|candump): ok")
