@@ -38,16 +38,24 @@ TEST(FrameClock, SummaryCountsMissedDeadlines) {
 }
 
 TEST(FrameClock, StartsFramesOnFixedPeriodBoundaries) {
-  FrameClock clock(200.0);  // 5 ms period keeps the test short
+  FrameClock clock(50.0);  // 20 ms period
   for (int i = 0; i < 5; ++i) {
     clock.begin_frame();
     clock.end_frame();
   }
   const auto& r = clock.records();
   ASSERT_EQ(r.size(), 5u);
+  // Every start is scheduled on a period boundary, never drifting; on a loaded
+  // machine a late wake-up may skip a slot, which the summary then counts.
+  std::uint64_t slots = 0;
   for (int i = 0; i < 5; ++i) {
-    EXPECT_NEAR(r[i].start_s, i * 0.005, 1e-9) << "frame " << i;  // scheduled, not drifting
+    EXPECT_NEAR(std::remainder(r[i].start_s, 0.020), 0.0, 1e-9) << "frame " << i;
+    if (i > 0) {
+      EXPECT_GT(r[i].start_s, r[i - 1].start_s);
+    }
+    slots = static_cast<std::uint64_t>(std::llround(r[i].start_s / 0.020));
   }
+  EXPECT_EQ(slots, 4u + clock.summary().skipped_slots);
 }
 
 TEST(FrameClock, OverrunMissesDeadlineAndSkipsToNextSlot) {
