@@ -287,7 +287,7 @@ Result<RenderStats> Renderer::render(const Camera& camera, const symbology::Over
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glBindVertexArray(0);
   }
-  if (overlay != nullptr) stats.overlay_segments = m.overlay->draw(*overlay, g.width(), g.height());
+  if (overlay != nullptr) stats.overlay_segments = m.overlay->draw(*overlay, g.width(), g.height()).segments;
   lap("present+overlay");
   if (Status s = gl::check("frame"); !s) return s.error();
   return stats;

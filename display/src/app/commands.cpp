@@ -1,8 +1,11 @@
 #include "app/commands.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -14,7 +17,8 @@
 #include "svs/display/gallery.h"
 #include "svs/display/renderer.h"
 #include "svs/sim/scripted_flight.h"
-#include "svs/symbology/attitude.h"
+#include "svs/symbology/pfd.h"
+#include "svs/symbology/text.h"
 
 namespace svs::app {
 namespace {
@@ -46,15 +50,67 @@ display::Camera make_camera(const Scene& scene, const display::Config& cfg) {
   return camera;
 }
 
-symbology::Overlay attitude_overlay(const display::Camera& camera, bool valid) {
-  symbology::AttitudeView view;
-  view.pitch_deg = camera.pose().pitch_deg;
-  view.roll_deg = camera.pose().roll_deg;
-  view.pixels_per_radian = camera.pixels_per_radian();
-  view.width_px = camera.width_px();
-  view.height_px = camera.height_px();
-  view.attitude_valid = valid;
-  return symbology::make_attitude_overlay(view);
+// The symbology's font, rasterised for the display size (18 px at 1024x768).
+Result<symbology::Font> load_symbology_font(const display::Config& cfg) {
+  const symbology::PfdLayout layout = symbology::pfd_layout(
+      {static_cast<int>(cfg.view.width_px), static_cast<int>(cfg.view.height_px), 800.0});
+  return symbology::Font::load(symbology::kDefaultFontPath,
+                               std::max(8, static_cast<int>(std::lround(18.0 * layout.unit))));
+}
+
+symbology::Validity to_validity(datalink::Quality q) {
+  switch (q) {
+    case datalink::Quality::kValid: return symbology::Validity::kValid;
+    case datalink::Quality::kStale: return symbology::Validity::kStale;
+    default: return symbology::Validity::kFailed;  // invalid, failed, never received: not drawn
+  }
+}
+
+symbology::PfdValue pfd_value(const datalink::ValueSnapshot& v) { return {v.value, to_validity(v.quality)}; }
+
+// The PFD's state from the frame's snapshot: each value with its own quality.
+symbology::PfdState pfd_state(const datalink::StateSnapshot& snap) {
+  using datalink::ValueId;
+  symbology::PfdState s;
+  s.pitch_deg = pfd_value(snap[ValueId::kPitch]);
+  s.roll_deg = pfd_value(snap[ValueId::kRoll]);
+  s.heading_deg = pfd_value(snap[ValueId::kHeading]);
+  s.sideslip_deg = pfd_value(snap[ValueId::kSideslip]);
+  s.ias_kt = pfd_value(snap[ValueId::kIndicatedAirspeed]);
+  s.altitude_ft = pfd_value(snap[ValueId::kAltitudeMsl]);
+  s.baro_hpa = pfd_value(snap[ValueId::kBaroSetting]);
+  s.vs_fpm = pfd_value(snap[ValueId::kVerticalSpeed]);
+  s.radar_alt_ft = pfd_value(snap[ValueId::kRadioHeight]);
+  s.ground_speed_kt = pfd_value(snap[ValueId::kGroundSpeed]);
+  s.track_deg = pfd_value(snap[ValueId::kTrack]);
+  s.position = to_validity(snap.position.quality);
+  // Flight-path angle from vertical speed over ground speed; as good as the worse of the two.
+  if (s.vs_fpm.good() && s.ground_speed_kt.good() && s.ground_speed_kt.value > 1.0) {
+    constexpr double kFtPerSecondPerKt = 1.687810;
+    s.fpa_deg = symbology::valid(std::atan2(s.vs_fpm.value / 60.0, s.ground_speed_kt.value * kFtPerSecondPerKt) *
+                                 180.0 / 3.14159265358979323846);
+  } else {
+    s.fpa_deg.validity = s.vs_fpm.good() ? s.ground_speed_kt.validity : s.vs_fpm.validity;
+  }
+  return s;
+}
+
+// A one-frame tool knows only the configured pose: attitude, heading, altitude
+// and position are given; everything else was never received and is flagged.
+symbology::PfdState pfd_state(const display::AircraftPose& pose) {
+  symbology::PfdState s;
+  s.pitch_deg = symbology::valid(pose.pitch_deg);
+  s.roll_deg = symbology::valid(pose.roll_deg);
+  s.heading_deg = symbology::valid(pose.heading_deg);
+  s.altitude_ft = symbology::valid(pose.altitude_ft_msl);
+  s.position = symbology::Validity::kValid;
+  return s;
+}
+
+symbology::Overlay pfd_overlay(const display::Camera& camera, const symbology::PfdState& state,
+                               const symbology::Font& font) {
+  const symbology::PfdView view{camera.width_px(), camera.height_px(), camera.pixels_per_radian()};
+  return symbology::make_pfd_overlay(state, view, font);
 }
 
 // One complete frame for tools: a chunked-LOD terrain pages in asynchronously,
@@ -78,21 +134,24 @@ int fail(const Error& e) {
 struct Tool {
   Scene scene;
   Session session;
+  symbology::Font font;
 };
 
 Result<Tool> open_tool(const display::Config& cfg) {
   auto scene = load_scene(cfg);
   if (!scene) return scene.error();
+  auto font = load_symbology_font(cfg);
+  if (!font) return font.error();
   auto session = open_session(cfg, /*window=*/false);
   if (!session) return session.error();
   if (Status s = attach_terrain(*session->renderer, *scene, cfg); !s) return s.error();
-  return Tool{std::move(*scene), std::move(*session)};
+  return Tool{std::move(*scene), std::move(*session), std::move(*font)};
 }
 
 // Renders one complete frame and writes it to path.
 Result<display::RenderStats> capture(display::Renderer& renderer, const display::Camera& camera,
-                                     const std::string& path) {
-  const symbology::Overlay overlay = attitude_overlay(camera, true);
+                                     const symbology::Font& font, const std::string& path) {
+  const symbology::Overlay overlay = pfd_overlay(camera, pfd_state(camera.pose()), font);
   auto stats = render_complete(renderer, camera, &overlay);
   if (!stats) return stats.error();
   renderer.finish();
@@ -108,7 +167,7 @@ int command_render(const display::Config& cfg) {
   auto tool = open_tool(cfg);
   if (!tool) return fail(tool.error());
   const display::Camera camera = make_camera(tool->scene, cfg);
-  auto stats = capture(*tool->session.renderer, camera, cfg.render_output);
+  auto stats = capture(*tool->session.renderer, camera, tool->font, cfg.render_output);
   if (!stats) return fail(stats.error());
   std::printf("svs render: %s (%lldx%lld, %zu triangles, stride %d, DEM %s)\n", cfg.render_output.c_str(),
               static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
@@ -127,7 +186,7 @@ int command_gallery(const display::Config& cfg, const std::string& out_dir) {
     entry_cfg.camera = entry.pose;
     tool->session.renderer->set_settings(entry.settings);
     const std::string path = (std::filesystem::path(out_dir) / (entry.name + ".png")).string();
-    auto stats = capture(*tool->session.renderer, make_camera(tool->scene, entry_cfg), path);
+    auto stats = capture(*tool->session.renderer, make_camera(tool->scene, entry_cfg), tool->font, path);
     if (!stats) return fail(stats.error());
     std::printf("svs gallery: %-40s %s\n", path.c_str(), entry.description.c_str());
   }
@@ -137,6 +196,8 @@ int command_gallery(const display::Config& cfg, const std::string& out_dir) {
 int command_run(const display::Config& cfg) {
   auto scene = load_scene(cfg);
   if (!scene) return fail(scene.error());
+  auto font = load_symbology_font(cfg);
+  if (!font) return fail(font.error());
   auto session = open_session(cfg, cfg.run.window);
   if (!session) return fail(session.error());
   auto& renderer = *session->renderer;
@@ -187,12 +248,14 @@ int command_run(const display::Config& cfg) {
   // One warm-up frame outside the clock: Mesa compiles shader variants and
   // allocates tiles on first use, which is start-up cost, not frame cost.
   {
-    const symbology::Overlay overlay = attitude_overlay(camera, true);
+    const symbology::Overlay overlay = pfd_overlay(camera, pfd_state(camera.pose()), *font);
     auto warm = renderer.render(camera, &overlay);
     if (!warm) return fail(warm.error());
     renderer.finish();
   }
 
+  std::optional<datalink::Position> previous_fix;
+  double previous_fix_t_s = 0.0;
   for (std::int64_t k = 0; k < cfg.run.frames; ++k) {
     const TimePoint start = clock.begin_frame();
     // The simulator stands in for the datalink here: it publishes into the
@@ -203,6 +266,23 @@ int command_run(const display::Config& cfg) {
       store.publish_position(state.position, start, Clock::now());
       store.publish_attitude(state.attitude, start, Clock::now());
       store.publish_ground_speed(state.ground_speed_kt, start, Clock::now());
+      // Track and vertical speed as a GPS receiver derives them: from successive fixes.
+      if (previous_fix && t_s > previous_fix_t_s) {
+        const double dt_s = t_s - previous_fix_t_s;
+        const double north_m = (state.position.lat_deg - previous_fix->lat_deg) * 111320.0;
+        const double east_m = (state.position.lon_deg - previous_fix->lon_deg) * 111320.0 *
+                              std::cos(state.position.lat_deg * 3.14159265358979323846 / 180.0);
+        const std::array<datalink::Sample, 2> derived{
+            datalink::Sample(datalink::ValueId::kTrack,
+                             std::fmod(std::atan2(east_m, north_m) * 180.0 / 3.14159265358979323846 + 360.0, 360.0),
+                             datalink::Quality::kValid, start),
+            datalink::Sample(datalink::ValueId::kVerticalSpeed,
+                             (state.position.altitude_ft_msl - previous_fix->altitude_ft_msl) / dt_s * 60.0,
+                             datalink::Quality::kValid, start)};
+        store.publish(0, derived, Clock::now());
+      }
+      previous_fix = state.position;
+      previous_fix_t_s = t_s;
     } else {
       store.publish_position({cfg.camera.lat_deg, cfg.camera.lon_deg, cfg.camera.altitude_ft_msl}, start, Clock::now());
       store.publish_attitude({cfg.camera.heading_deg, cfg.camera.pitch_deg, cfg.camera.roll_deg}, start, Clock::now());
@@ -219,7 +299,7 @@ int command_run(const display::Config& cfg) {
                        snap.position.value.altitude_ft_msl, snap.attitude.value.heading_deg,
                        snap.attitude.value.pitch_deg, snap.attitude.value.roll_deg});
     }
-    const symbology::Overlay overlay = attitude_overlay(camera, snap.attitude.usable());
+    const symbology::Overlay overlay = pfd_overlay(camera, pfd_state(snap), *font);
     auto stats = renderer.render(camera, &overlay, pose_valid && svs_enabled);
     if (!stats) return fail(stats.error());
     renderer.finish();

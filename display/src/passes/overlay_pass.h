@@ -1,5 +1,8 @@
-// 2D symbology overlay: line groups in pixels, drawn last without depth.
+// 2D symbology overlay, drawn last without depth: filled shapes, then line
+// groups, then text (glyph quads sampling the symbology's atlas, uploaded as a
+// texture when the overlay brings a new one).
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "gl/gl_objects.h"
@@ -7,17 +10,29 @@
 
 namespace svs::display {
 
+struct OverlayCounts {
+  std::size_t segments = 0;
+  std::size_t triangles = 0;
+  std::size_t glyphs = 0;
+};
+
 class OverlayPass {
  public:
   static Result<OverlayPass> create();
-  std::size_t draw(const symbology::Overlay& overlay, int width_px, int height_px);
+  OverlayCounts draw(const symbology::Overlay& overlay, int width_px, int height_px);
 
  private:
+  void upload_atlas(const std::shared_ptr<const symbology::GlyphAtlas>& atlas);
+
   gl::Program program_;
-  gl::VertexArray vao_;
-  gl::Buffer buffer_;
+  gl::Program text_program_;
+  gl::VertexArray vao_, text_vao_;
+  gl::Buffer buffer_, text_buffer_;
+  gl::Texture atlas_texture_;
+  std::shared_ptr<const symbology::GlyphAtlas> atlas_;  // the one in atlas_texture_
   std::vector<float> scratch_;
   GLint u_viewport_ = -1, u_colour_ = -1;
+  GLint u_text_viewport_ = -1, u_text_colour_ = -1, u_atlas_ = -1;
 };
 
 }  // namespace svs::display

@@ -1,12 +1,17 @@
-// svs/symbology/overlay.h — 2D symbology as plain geometry: line segments in
-// pixels (origin top-left) grouped by colour. The display draws it last; this
-// module never touches GL, so every symbol is testable as numbers.
+// svs/symbology/overlay.h — 2D symbology as plain geometry in pixels (origin
+// top-left): line groups, filled triangles and text quads, each grouped by
+// colour, plus the glyph atlas the text quads sample. The display draws it last;
+// this module never touches GL, so every symbol is testable as numbers.
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace svs::symbology {
+
+using Rgba = std::array<float, 4>;
 
 struct Point {
   float x = 0.0f;
@@ -19,16 +24,54 @@ struct Segment {
 };
 
 struct LineGroup {
-  std::array<float, 4> rgba{1.0f, 1.0f, 1.0f, 1.0f};
+  Rgba rgba{1.0f, 1.0f, 1.0f, 1.0f};
   float width_px = 2.0f;
   std::vector<Segment> segments;
 };
 
+// Filled shapes as triangles (three points each): tape backgrounds, pointers,
+// readout boxes. Drawn before lines and text.
+struct FillGroup {
+  Rgba rgba{0.0f, 0.0f, 0.0f, 0.5f};
+  std::vector<Point> triangles;  // size is a multiple of 3
+  void add_rect(float x0, float y0, float x1, float y1) {
+    triangles.insert(triangles.end(), {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}});
+  }
+};
+
+// An 8-bit coverage bitmap holding every glyph of a font (row 0 at the top).
+struct GlyphAtlas {
+  int width_px = 0;
+  int height_px = 0;
+  std::vector<std::uint8_t> coverage;  // width_px * height_px
+};
+
+// One glyph on screen: a pixel rectangle and the atlas rectangle it samples
+// (texture coordinates in [0, 1], v down like the bitmap).
+struct GlyphQuad {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  float u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+};
+
+struct TextGroup {
+  Rgba rgba{1.0f, 1.0f, 1.0f, 1.0f};
+  std::vector<GlyphQuad> quads;
+};
+
 struct Overlay {
+  std::vector<FillGroup> fills;
   std::vector<LineGroup> groups;
+  std::vector<TextGroup> texts;
+  std::shared_ptr<const GlyphAtlas> atlas;  // what the text quads sample; null when there is no text
+
   std::size_t segment_count() const {
     std::size_t n = 0;
     for (const auto& g : groups) n += g.segments.size();
+    return n;
+  }
+  std::size_t glyph_count() const {
+    std::size_t n = 0;
+    for (const auto& t : texts) n += t.quads.size();
     return n;
   }
 };

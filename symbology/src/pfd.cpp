@@ -1,0 +1,460 @@
+#include "svs/symbology/pfd.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace svs::symbology {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Colours by the usual PFD convention (ARINC 661 / AC 25-11B habits).
+constexpr Rgba kWhite{1.0f, 1.0f, 1.0f, 1.0f};
+constexpr Rgba kGreen{0.2f, 1.0f, 0.3f, 1.0f};
+constexpr Rgba kMagenta{1.0f, 0.3f, 1.0f, 1.0f};
+constexpr Rgba kCyan{0.2f, 0.9f, 1.0f, 1.0f};
+constexpr Rgba kAmber{1.0f, 0.75f, 0.0f, 1.0f};
+constexpr Rgba kRed{1.0f, 0.1f, 0.1f, 1.0f};
+constexpr Rgba kAircraft{1.0f, 0.85f, 0.1f, 1.0f};
+constexpr Rgba kTapeBackground{0.05f, 0.05f, 0.08f, 0.55f};
+constexpr Rgba kReadoutBackground{0.0f, 0.0f, 0.0f, 1.0f};
+
+std::string format(const char* fmt, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+double wrap360(double deg) {
+  double d = std::fmod(deg, 360.0);
+  return d < 0.0 ? d + 360.0 : d;
+}
+double wrap180(double deg) { return wrap360(deg + 180.0) - 180.0; }
+
+// Collects geometry per colour so the display draws few batches.
+class Canvas {
+ public:
+  Canvas(const Font& font, float unit) : font_(font), unit_(unit) { overlay_.atlas = font.atlas(); }
+
+  void line(const Rgba& c, float width, Point a, Point b) { lines(c, width).segments.push_back({a, b}); }
+  void polyline(const Rgba& c, float width, std::initializer_list<Point> pts) {
+    LineGroup& g = lines(c, width);
+    for (auto it = pts.begin(); it + 1 != pts.end(); ++it) g.segments.push_back({*it, *(it + 1)});
+  }
+  void outline(const Rgba& c, float width, const Box& b) {
+    polyline(c, width, {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}, {b.x0, b.y0}});
+  }
+  void fill(const Rgba& c, const Box& b) { fills(c).add_rect(b.x0, b.y0, b.x1, b.y1); }
+  void triangle(const Rgba& c, Point a, Point b, Point d) { fills(c).triangles.insert(fills(c).triangles.end(), {a, b, d}); }
+  void text(const Rgba& c, const std::string& s, float x, float centre_y, Anchor anchor, float scale = 1.0f) {
+    auto quads = font_.layout_centred(s, x, centre_y, anchor, scale);
+    TextGroup& g = texts(c);
+    g.quads.insert(g.quads.end(), quads.begin(), quads.end());
+  }
+  float text_width(const std::string& s, float scale = 1.0f) const { return font_.measure(s, scale); }
+  // A red X across a box and the flag naming what failed: the instrument is gone.
+  // The diagonals stop at the flag's box: lines are drawn above fills.
+  void fail_flag(const Box& b, const std::string& label) {
+    const float cx = (b.x0 + b.x1) / 2.0f, cy = (b.y0 + b.y1) / 2.0f;
+    const float hx = (b.x1 - b.x0) / 2.0f, hy = (b.y1 - b.y0) / 2.0f;
+    const Box f = flag_box(label, cx, cy, 1.0f);
+    const float t0 = std::min(1.0f, std::min((f.x1 - cx + 2.0f * unit_) / hx, (f.y1 - cy + 2.0f * unit_) / hy));
+    for (float sy : {1.0f, -1.0f}) {
+      line(kRed, 3.0f * unit_, {b.x0, cy - sy * hy}, {cx - t0 * hx, cy - sy * t0 * hy});
+      line(kRed, 3.0f * unit_, {cx + t0 * hx, cy + sy * t0 * hy}, {b.x1, cy + sy * hy});
+    }
+    flag(label, kRed, cx, cy);
+  }
+  Box flag_box(const std::string& label, float x, float y, float scale) const {
+    const float w = text_width(label, scale) + 12.0f * unit_;
+    const float h = static_cast<float>(font_.pixel_size()) * scale * 1.2f;
+    return {x - w / 2.0f, y - h / 2.0f, x + w / 2.0f, y + h / 2.0f};
+  }
+  void flag(const std::string& label, const Rgba& c, float x, float y, float scale = 1.0f) {
+    const Box box = flag_box(label, x, y, scale);
+    fill(kReadoutBackground, box);
+    outline(c, 1.5f * unit_, box);
+    text(c, label, x, y, Anchor::kCentre, scale);
+  }
+  Overlay take() { return std::move(overlay_); }
+
+ private:
+  static bool same(const Rgba& a, const Rgba& b) { return a == b; }
+  LineGroup& lines(const Rgba& c, float width) {
+    for (auto& g : overlay_.groups) {
+      if (same(g.rgba, c) && g.width_px == width) return g;
+    }
+    overlay_.groups.push_back({c, width, {}});
+    return overlay_.groups.back();
+  }
+  FillGroup& fills(const Rgba& c) {
+    // Keep drawing order: a new group unless the last one has this colour.
+    if (overlay_.fills.empty() || !same(overlay_.fills.back().rgba, c)) overlay_.fills.push_back({c, {}});
+    return overlay_.fills.back();
+  }
+  TextGroup& texts(const Rgba& c) {
+    for (auto& g : overlay_.texts) {
+      if (same(g.rgba, c)) return g;
+    }
+    overlay_.texts.push_back({c, {}});
+    return overlay_.texts.back();
+  }
+
+  const Font& font_;
+  float unit_;
+  Overlay overlay_;
+};
+
+// Conformal point: elevation elev_deg, azimuth offset az_deg from the heading,
+// in the rolled screen frame (the attitude module's ladder_point, generalised).
+Point conformal(const PfdView& v, const PfdLayout& l, double pitch_deg, double roll_deg, double elev_deg,
+                double along_px) {
+  const double phi = roll_deg * kDeg;
+  const double dx = std::cos(phi), dy = -std::sin(phi);
+  const double nx = std::sin(phi), ny = std::cos(phi);
+  const double off = v.pixels_per_radian * std::tan((pitch_deg - elev_deg) * kDeg);
+  return {static_cast<float>(l.centre.x + off * nx + along_px * dx),
+          static_cast<float>(l.centre.y + off * ny + along_px * dy)};
+}
+
+void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayout& l) {
+  const float u = l.unit;
+  const double pitch = s.pitch_deg.value, roll = s.roll_deg.value;
+  const double half_width = (l.attitude.x1 - l.attitude.x0) / 2.0;
+  c.line(kWhite, 2.0f * u, conformal(v, l, pitch, roll, 0.0, -half_width), conformal(v, l, pitch, roll, 0.0, half_width));
+
+  // Horizon heading marks: conformal azimuths every 10°, labelled every 30°.
+  if (s.heading_deg.good()) {
+    const double phi = roll * kDeg;
+    for (int mark = 0; mark < 360; mark += 10) {
+      const double rel = wrap180(mark - s.heading_deg.value);
+      if (std::abs(rel) > 50.0) continue;
+      const double along = v.pixels_per_radian * std::tan(rel * kDeg);
+      if (std::abs(along) > half_width - 10.0 * u) continue;
+      const Point base = conformal(v, l, pitch, roll, 0.0, along);
+      const float len = (mark % 30 == 0 ? 10.0f : 6.0f) * u;
+      const Point tip{base.x - len * static_cast<float>(std::sin(phi)), base.y - len * static_cast<float>(std::cos(phi))};
+      c.line(kWhite, 1.5f * u, base, tip);
+      if (mark % 30 == 0) {
+        c.text(kWhite, format("%02.0f", mark / 10.0), tip.x, tip.y - 9.0f * u, Anchor::kCentre, 0.7f);
+      }
+    }
+  }
+
+  // Pitch ladder every 5°, labelled every 10°, inside the attitude area.
+  const double phi = roll * kDeg;
+  for (int a = -90; a <= 90; a += 5) {
+    if (a == 0) continue;
+    const double off = v.pixels_per_radian * std::tan((pitch - a) * kDeg);
+    if (std::abs(pitch - a) >= 80.0 || std::abs(off) > 200.0 * u) continue;
+    const double half = (a % 10 == 0 ? 60.0 : 30.0) * u;
+    const double gap = 30.0 * u;
+    const double tick = (a > 0 ? 10.0 : -10.0) * u;
+    for (int side : {-1, 1}) {
+      const Point inner = conformal(v, l, pitch, roll, a, side * gap);
+      const Point outer = conformal(v, l, pitch, roll, a, side * (gap + half));
+      c.line(kWhite, 1.5f * u, inner, outer);
+      const Point tick_end{static_cast<float>(outer.x + tick * std::sin(phi)), static_cast<float>(outer.y + tick * std::cos(phi))};
+      c.line(kWhite, 1.5f * u, outer, tick_end);
+      if (a % 10 == 0) {
+        const Point at = conformal(v, l, pitch, roll, a, side * (gap + half + 20.0 * u));
+        c.text(kWhite, format("%.0f", std::abs(a)), at.x, at.y, Anchor::kCentre, 0.8f);
+      }
+    }
+  }
+
+  // Roll scale (fixed, ticks at 10, 20, 30, 45, 60°) and the sky pointer that
+  // turns with the horizon; the slip indicator rides under it.
+  const float radius = 200.0f * u;
+  for (int t : {-60, -45, -30, -20, -10, 10, 20, 30, 45, 60}) {
+    const double a = t * kDeg;
+    const float len = (std::abs(t) == 30 || std::abs(t) == 60 ? 16.0f : 9.0f) * u;
+    const Point p0{l.centre.x + radius * static_cast<float>(std::sin(a)), l.centre.y - radius * static_cast<float>(std::cos(a))};
+    const Point p1{l.centre.x + (radius + len) * static_cast<float>(std::sin(a)), l.centre.y - (radius + len) * static_cast<float>(std::cos(a))};
+    c.line(kWhite, 2.0f * u, p0, p1);
+  }
+  const Point zero{l.centre.x, l.centre.y - radius};
+  c.triangle(kWhite, {zero.x, zero.y - 2.0f * u}, {zero.x - 8.0f * u, zero.y - 16.0f * u}, {zero.x + 8.0f * u, zero.y - 16.0f * u});
+  // Pointer: the zenith direction on screen is -(sin φ, cos φ).
+  const float sp = static_cast<float>(std::sin(-phi)), cp = static_cast<float>(std::cos(-phi));
+  auto rot = [&](float along, float out) {  // along the arc tangent, out from the centre
+    return Point{l.centre.x + (radius - out) * sp + along * cp, l.centre.y - (radius - out) * cp + along * sp};
+  };
+  const Rgba& pointer = std::abs(roll) > 45.0 ? kAmber : kWhite;
+  c.triangle(pointer, rot(0.0f, 2.0f * u), rot(-9.0f * u, 16.0f * u), rot(9.0f * u, 16.0f * u));
+  if (s.sideslip_deg.good()) {
+    const float slip = std::clamp(static_cast<float>(s.sideslip_deg.value) * 5.0f * u, -25.0f * u, 25.0f * u);
+    c.polyline(pointer, 2.0f * u, {rot(slip - 11.0f * u, 20.0f * u), rot(slip + 11.0f * u, 20.0f * u), rot(slip + 11.0f * u, 26.0f * u),
+                                   rot(slip - 11.0f * u, 26.0f * u), rot(slip - 11.0f * u, 20.0f * u)});
+  }
+}
+
+void draw_aircraft_symbol(Canvas& c, const PfdLayout& l) {
+  const float u = l.unit, cx = l.centre.x, cy = l.centre.y;
+  const float w = 70.0f * u, g = 22.0f * u, d = 12.0f * u;
+  c.polyline(kAircraft, 3.0f * u, {{cx - g - w, cy}, {cx - g, cy}, {cx - g, cy + d}});
+  c.polyline(kAircraft, 3.0f * u, {{cx + g + w, cy}, {cx + g, cy}, {cx + g, cy + d}});
+  c.line(kAircraft, 3.0f * u, {cx - 3.0f * u, cy}, {cx + 3.0f * u, cy});
+}
+
+void draw_fpm(Canvas& c, Point p, float u) {
+  const float r = 8.0f * u;
+  constexpr int kSides = 16;
+  for (int i = 0; i < kSides; ++i) {
+    const double a0 = 2.0 * std::numbers::pi * i / kSides, a1 = 2.0 * std::numbers::pi * (i + 1) / kSides;
+    c.line(kGreen, 2.0f * u, {p.x + r * static_cast<float>(std::cos(a0)), p.y + r * static_cast<float>(std::sin(a0))},
+           {p.x + r * static_cast<float>(std::cos(a1)), p.y + r * static_cast<float>(std::sin(a1))});
+  }
+  c.line(kGreen, 2.0f * u, {p.x - r - 16.0f * u, p.y}, {p.x - r, p.y});
+  c.line(kGreen, 2.0f * u, {p.x + r, p.y}, {p.x + r + 16.0f * u, p.y});
+  c.line(kGreen, 2.0f * u, {p.x, p.y - r}, {p.x, p.y - r - 10.0f * u});
+}
+
+// A vertical moving tape: value at the box centre, ticks every minor, labels every major.
+struct TapeScale {
+  double span;   // value range over the whole box height
+  int minor, major;
+  bool labels_left;  // true: ticks on the right edge, labels to their left (speed)
+};
+
+void draw_vertical_tape(Canvas& c, const Box& b, double value, const TapeScale& t, float u, double floor_value) {
+  c.fill(kTapeBackground, b);
+  const float cy = (b.y0 + b.y1) / 2.0f;
+  const double px_per = (b.y1 - b.y0) / t.span;
+  const int first = static_cast<int>(std::floor((value - t.span / 2.0) / t.minor)) * t.minor;
+  for (int v = first; v <= value + t.span / 2.0; v += t.minor) {
+    if (v < floor_value) continue;
+    const float y = cy - static_cast<float>((v - value) * px_per);
+    if (y < b.y0 + 4.0f * u || y > b.y1 - 4.0f * u) continue;
+    // The readout box covers the centre; text and lines are drawn above fills,
+    // so nothing of the scale may fall inside it.
+    const bool major = v % t.major == 0;
+    if (std::abs(y - cy) < (major ? 26.0f : 18.0f) * u) continue;
+    const float len = (major ? 14.0f : 8.0f) * u;
+    if (t.labels_left) {
+      c.line(kWhite, 2.0f * u, {b.x1 - len, y}, {b.x1, y});
+      if (major) c.text(kWhite, std::to_string(v), b.x1 - 18.0f * u, y, Anchor::kRight, 0.85f);
+    } else {
+      c.line(kWhite, 2.0f * u, {b.x0, y}, {b.x0 + len, y});
+      if (major) c.text(kWhite, std::to_string(v), b.x0 + 18.0f * u, y, Anchor::kLeft, 0.85f);
+    }
+  }
+}
+
+void draw_readout(Canvas& c, const Box& b, const std::string& text, const Rgba& colour, float u, bool pointer_right) {
+  c.fill(kReadoutBackground, b);
+  const float cy = (b.y0 + b.y1) / 2.0f;
+  const float h = (b.y1 - b.y0) / 2.0f;
+  if (pointer_right) {
+    c.triangle(kReadoutBackground, {b.x1, cy - h / 2.0f}, {b.x1 + 10.0f * u, cy}, {b.x1, cy + h / 2.0f});
+  } else {
+    c.triangle(kReadoutBackground, {b.x0, cy - h / 2.0f}, {b.x0 - 10.0f * u, cy}, {b.x0, cy + h / 2.0f});
+  }
+  c.outline(kWhite, 1.5f * u, b);
+  c.text(colour, text, (b.x0 + b.x1) / 2.0f, cy, Anchor::kCentre);
+}
+
+void draw_speed(Canvas& c, const PfdState& s, const PfdLayout& l) {
+  const float u = l.unit;
+  const Box& b = l.speed_tape;
+  const double ias = s.ias_kt.value;
+  const TapeScale scale{100.0, 10, 20, true};
+  draw_vertical_tape(c, b, ias, scale, u, 0.0);
+  const float cy = (b.y0 + b.y1) / 2.0f;
+  const double px_per = (b.y1 - b.y0) / scale.span;
+  if (s.ias_trend_kt.good() && std::abs(s.ias_trend_kt.value) >= 1.0) {
+    const float y = std::clamp(cy - static_cast<float>(s.ias_trend_kt.value * px_per), b.y0, b.y1);
+    c.line(kGreen, 3.0f * u, {b.x1 - 4.0f * u, cy}, {b.x1 - 4.0f * u, y});
+  }
+  if (s.selected_ias_kt) {
+    const float y = std::clamp(cy - static_cast<float>((*s.selected_ias_kt - ias) * px_per), b.y0, b.y1);
+    c.polyline(kMagenta, 2.0f * u, {{b.x1, y - 8.0f * u}, {b.x1 + 8.0f * u, y - 8.0f * u}, {b.x1 + 8.0f * u, y + 8.0f * u},
+                                    {b.x1, y + 8.0f * u}, {b.x1 + 4.0f * u, y}, {b.x1, y - 8.0f * u}});
+    c.text(kMagenta, format("%.0f", *s.selected_ias_kt), (b.x0 + b.x1) / 2.0f, b.y0 - 14.0f * u, Anchor::kCentre);
+  }
+  draw_readout(c, {b.x0 + 4.0f * u, cy - 16.0f * u, b.x1 - 8.0f * u, cy + 16.0f * u}, format("%.0f", std::max(0.0, ias)),
+               kWhite, u, true);
+}
+
+void draw_altitude(Canvas& c, const PfdState& s, const PfdLayout& l) {
+  const float u = l.unit;
+  const Box& b = l.altitude_tape;
+  const double alt = s.altitude_ft.value;
+  const TapeScale scale{1000.0, 100, 200, false};
+  draw_vertical_tape(c, b, alt, scale, u, -2000.0);
+  const float cy = (b.y0 + b.y1) / 2.0f;
+  const double px_per = (b.y1 - b.y0) / scale.span;
+  if (s.selected_altitude_ft) {
+    const float y = std::clamp(cy - static_cast<float>((*s.selected_altitude_ft - alt) * px_per), b.y0, b.y1);
+    c.polyline(kMagenta, 2.0f * u, {{b.x0, y - 8.0f * u}, {b.x0 - 8.0f * u, y - 8.0f * u}, {b.x0 - 8.0f * u, y + 8.0f * u},
+                                    {b.x0, y + 8.0f * u}, {b.x0 - 4.0f * u, y}, {b.x0, y - 8.0f * u}});
+  }
+  draw_readout(c, {b.x0 + 8.0f * u, cy - 16.0f * u, b.x1 - 2.0f * u, cy + 16.0f * u},
+               format("%.0f", std::round(alt / 10.0) * 10.0), kWhite, u, false);
+}
+
+void draw_vs(Canvas& c, const PfdState& s, const PfdLayout& l) {
+  const float u = l.unit;
+  const Box& b = l.vs_scale;
+  c.fill(kTapeBackground, b);
+  const float cy = (b.y0 + b.y1) / 2.0f, half = (b.y1 - b.y0) / 2.0f - 6.0f * u;
+  auto y_of = [&](double fpm) { return cy - static_cast<float>(std::clamp(fpm / 2000.0, -1.0, 1.0)) * half; };
+  for (int t : {-2000, -1000, -500, 0, 500, 1000, 2000}) {
+    const float len = (t % 1000 == 0 ? 12.0f : 7.0f) * u;
+    c.line(kWhite, 2.0f * u, {b.x0, y_of(t)}, {b.x0 + len, y_of(t)});
+    if (t != 0 && t % 1000 == 0) c.text(kWhite, format("%.0f", std::abs(t) / 1000.0), b.x0 + 22.0f * u, y_of(t), Anchor::kCentre, 0.7f);
+  }
+  const double vs = s.vs_fpm.value;
+  c.line(kGreen, 3.0f * u, {b.x1, cy}, {b.x0 + 2.0f * u, y_of(vs)});
+  if (std::abs(vs) >= 100.0) {
+    const std::string digits = format("%.0f", std::round(std::abs(vs) / 50.0) * 50.0);
+    c.text(kGreen, digits, (b.x0 + b.x1) / 2.0f, vs > 0 ? b.y0 - 12.0f * u : b.y1 + 12.0f * u, Anchor::kCentre, 0.8f);
+  }
+}
+
+void draw_heading(Canvas& c, const PfdState& s, const PfdLayout& l) {
+  const float u = l.unit;
+  const Box& b = l.heading_tape;
+  c.fill(kTapeBackground, b);
+  const double hdg = wrap360(s.heading_deg.value);
+  const float cx = (b.x0 + b.x1) / 2.0f;
+  const double px_per_deg = (b.x1 - b.x0) / 60.0;
+  const int first = static_cast<int>(std::floor((hdg - 30.0) / 5.0)) * 5;
+  for (int d = first; d <= hdg + 30.0; d += 5) {
+    const float x = cx + static_cast<float>((d - hdg) * px_per_deg);
+    if (x < b.x0 + 4.0f * u || x > b.x1 - 4.0f * u) continue;
+    const int mark = static_cast<int>(wrap360(d));
+    const bool major = mark % 10 == 0;
+    c.line(kWhite, 2.0f * u, {x, b.y1}, {x, b.y1 - (major ? 12.0f : 7.0f) * u});
+    if (major && std::abs(x - cx) > 30.0f * u) {
+      static constexpr const char* kCardinal[] = {"N", "E", "S", "W"};
+      const std::string label = mark % 90 == 0 ? kCardinal[mark / 90] : format("%02.0f", mark / 10.0);
+      c.text(kWhite, label, x, b.y1 - 24.0f * u, Anchor::kCentre, 0.8f);
+    }
+  }
+  if (s.selected_heading_deg) {
+    const double rel = std::clamp(wrap180(*s.selected_heading_deg - hdg), -30.0, 30.0);
+    const float x = cx + static_cast<float>(rel * px_per_deg);
+    c.polyline(kMagenta, 2.0f * u, {{x - 8.0f * u, b.y1}, {x - 8.0f * u, b.y1 + 8.0f * u}, {x + 8.0f * u, b.y1 + 8.0f * u},
+                                    {x + 8.0f * u, b.y1}, {x, b.y1 + 4.0f * u}, {x - 8.0f * u, b.y1}});
+  }
+  const std::string readout = format("%03.0f", std::fmod(std::round(hdg) + 359.0, 360.0) + 1.0);
+  const Box box{cx - 28.0f * u, b.y0 + 2.0f * u, cx + 28.0f * u, b.y1 - 14.0f * u};
+  c.fill(kReadoutBackground, box);
+  c.outline(kWhite, 1.5f * u, box);
+  c.text(kWhite, readout, cx, (box.y0 + box.y1) / 2.0f, Anchor::kCentre);
+}
+
+std::string flag_for(const char* name, Validity v) {
+  return std::string(name) + (v == Validity::kStale ? " STALE" : " FAIL");
+}
+
+bool attitude_good(const PfdState& s) { return s.pitch_deg.good() && s.roll_deg.good(); }
+Validity attitude_validity(const PfdState& s) {
+  if (attitude_good(s)) return Validity::kValid;
+  return (s.pitch_deg.validity == Validity::kFailed || s.roll_deg.validity == Validity::kFailed) ? Validity::kFailed
+                                                                                                 : Validity::kStale;
+}
+
+}  // namespace
+
+PfdLayout pfd_layout(const PfdView& view) {
+  PfdLayout l;
+  const float w = static_cast<float>(view.width_px), h = static_cast<float>(view.height_px);
+  const float u = std::min(w / 1024.0f, h / 768.0f);
+  l.unit = u;
+  l.centre = {w / 2.0f, h / 2.0f};
+  const float cx = l.centre.x, cy = l.centre.y;
+  l.heading_tape = {cx - 180.0f * u, 10.0f * u, cx + 180.0f * u, 52.0f * u};
+  l.speed_tape = {cx - 420.0f * u, cy - 200.0f * u, cx - 330.0f * u, cy + 200.0f * u};
+  l.altitude_tape = {cx + 320.0f * u, cy - 200.0f * u, cx + 420.0f * u, cy + 200.0f * u};
+  l.vs_scale = {cx + 428.0f * u, cy - 150.0f * u, cx + 478.0f * u, cy + 150.0f * u};
+  l.attitude = {cx - 310.0f * u, cy - 230.0f * u, cx + 300.0f * u, cy + 230.0f * u};
+  l.radar_altitude = {cx - 50.0f * u, cy + 135.0f * u, cx + 50.0f * u, cy + 165.0f * u};
+  l.svs_flag = {cx - 110.0f * u, cy + 250.0f * u, cx + 110.0f * u, cy + 280.0f * u};
+  return l;
+}
+
+std::vector<std::string> pfd_flags(const PfdState& s) {
+  std::vector<std::string> flags;
+  if (!attitude_good(s)) flags.push_back(flag_for("ATT", attitude_validity(s)));
+  if (!s.heading_deg.good()) flags.push_back(flag_for("HDG", s.heading_deg.validity));
+  if (!s.ias_kt.good()) flags.push_back(flag_for("IAS", s.ias_kt.validity));
+  if (!s.altitude_ft.good()) flags.push_back(flag_for("ALT", s.altitude_ft.validity));
+  if (!s.vs_fpm.good()) flags.push_back(flag_for("VS", s.vs_fpm.validity));
+  if (s.position != Validity::kValid) flags.push_back(flag_for("GPS", s.position));
+  if (!attitude_good(s) || s.position != Validity::kValid) flags.emplace_back("SVS UNAVAILABLE");
+  return flags;
+}
+
+std::optional<Point> flight_path_marker(const PfdState& s, const PfdView& view) {
+  if (!attitude_good(s) || !s.heading_deg.good() || !s.ground_speed_kt.good() || !s.track_deg.good() ||
+      !s.fpa_deg.good() || s.ground_speed_kt.value < kFpmMinGroundSpeedKt) {
+    return std::nullopt;
+  }
+  const PfdLayout l = pfd_layout(view);
+  const double drift = wrap180(s.track_deg.value - s.heading_deg.value);
+  const double along = view.pixels_per_radian * std::tan(std::clamp(drift, -30.0, 30.0) * kDeg);
+  const Point p = conformal(view, l, s.pitch_deg.value, s.roll_deg.value, s.fpa_deg.value, along);
+  // Off the attitude area it would mislead; it is not drawn there.
+  if (!l.attitude.contains(p)) return std::nullopt;
+  return p;
+}
+
+Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& font) {
+  const PfdLayout l = pfd_layout(view);
+  const float u = l.unit;
+  Canvas c(font, u);
+
+  if (attitude_good(s)) {
+    draw_attitude(c, s, view, l);
+    if (auto fpm = flight_path_marker(s, view)) draw_fpm(c, *fpm, u);
+    draw_aircraft_symbol(c, l);
+  } else {
+    // Without attitude the aircraft reference has nothing to refer to.
+    c.fail_flag(l.attitude, flag_for("ATT", attitude_validity(s)));
+  }
+
+  if (s.heading_deg.good()) draw_heading(c, s, l);
+  else c.fail_flag(l.heading_tape, flag_for("HDG", s.heading_deg.validity));
+
+  if (s.ias_kt.good()) draw_speed(c, s, l);
+  else c.fail_flag(l.speed_tape, flag_for("IAS", s.ias_kt.validity));
+
+  if (s.altitude_ft.good()) draw_altitude(c, s, l);
+  else c.fail_flag(l.altitude_tape, flag_for("ALT", s.altitude_ft.validity));
+  if (s.selected_altitude_ft) {
+    c.text(kMagenta, format("%.0f", *s.selected_altitude_ft), (l.altitude_tape.x0 + l.altitude_tape.x1) / 2.0f,
+           l.altitude_tape.y0 - 14.0f * u, Anchor::kCentre);
+  }
+  const float baro_y = l.altitude_tape.y1 + 16.0f * u, baro_x = (l.altitude_tape.x0 + l.altitude_tape.x1) / 2.0f;
+  if (s.baro_hpa.good()) c.text(kCyan, format("%.0f HPA", s.baro_hpa.value), baro_x, baro_y, Anchor::kCentre, 0.9f);
+  else c.text(kAmber, "BARO ----", baro_x, baro_y, Anchor::kCentre, 0.9f);
+
+  if (s.vs_fpm.good()) draw_vs(c, s, l);
+  else c.fail_flag(l.vs_scale, flag_for("VS", s.vs_fpm.validity));
+
+  const float ra_x = (l.radar_altitude.x0 + l.radar_altitude.x1) / 2.0f, ra_y = (l.radar_altitude.y0 + l.radar_altitude.y1) / 2.0f;
+  if (s.radar_alt_ft.good()) {
+    if (s.radar_alt_ft.value < kRadarAltitudeMaxFt) {
+      const double ra = std::max(0.0, s.radar_alt_ft.value);
+      const double shown = ra < 50.0 ? std::round(ra) : ra < 500.0 ? std::round(ra / 5.0) * 5.0 : std::round(ra / 10.0) * 10.0;
+      c.text(kGreen, format("%.0f", shown), ra_x, ra_y, Anchor::kCentre, 1.2f);
+    }
+  } else if (s.radar_alt_ft.validity == Validity::kStale) {
+    c.flag("RA STALE", kAmber, ra_x, ra_y, 0.9f);
+  }
+
+  if (s.position != Validity::kValid) {
+    c.flag(flag_for("GPS", s.position), kAmber, (l.speed_tape.x0 + l.speed_tape.x1) / 2.0f + 20.0f * u,
+           l.speed_tape.y1 + 50.0f * u, 0.9f);
+  }
+  if (!attitude_good(s) || s.position != Validity::kValid) {
+    c.flag("SVS UNAVAILABLE", kAmber, l.centre.x, (l.svs_flag.y0 + l.svs_flag.y1) / 2.0f);
+  }
+  return c.take();
+}
+
+}  // namespace svs::symbology

@@ -1,0 +1,228 @@
+// The PFD symbology drawn by the real renderer (headless EGL, llvmpipe): pixels
+// where a tape, a marker or a failure flag must be, and golden images of the
+// states docs/symbology.md shows. Regenerate the goldens after an intended
+// visual change with
+//   SVS_UPDATE_GOLDEN=1 ./build/release/tests/display/test_display_gl --gtest_filter='PfdRender.Golden*'
+// look at tests/display/golden/pfd/*.png, copy them to docs/images/symbology/, commit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <functional>
+
+#include "image_compare.h"
+#include "render_fixture.h"
+#include "svs/display/platform.h"
+#include "svs/symbology/pfd.h"
+
+using namespace svs;
+using namespace svs::test;
+using namespace svs::symbology;
+
+namespace {
+const std::string kGoldenDir = std::string(SVS_SOURCE_DIR) + "/tests/display/golden/pfd/";
+constexpr int kWidth = 640, kHeight = 480;
+
+PfdState level_flight() {
+  PfdState s;
+  s.pitch_deg = valid(-5.0);  // the Kauai view's pose
+  s.roll_deg = valid(0.0);
+  s.heading_deg = valid(90.0);
+  s.sideslip_deg = valid(0.0);
+  s.ias_kt = valid(142.0);
+  s.ias_trend_kt = valid(0.0);
+  s.altitude_ft = valid(6000.0);
+  s.baro_hpa = valid(1013.0);
+  s.vs_fpm = valid(0.0);
+  s.radar_alt_ft = valid(1850.0);
+  s.ground_speed_kt = valid(150.0);
+  s.track_deg = valid(93.0);
+  s.fpa_deg = valid(-4.0);
+  s.position = Validity::kValid;
+  s.selected_altitude_ft = 7000.0;
+  s.selected_heading_deg = 100.0;
+  s.selected_ias_kt = 140.0;
+  return s;
+}
+
+bool is_red(const std::uint8_t* p) { return p[0] > 180 && p[1] < 90 && p[2] < 90; }
+bool is_green(const std::uint8_t* p) { return p[1] > 170 && p[0] < 150 && p[2] < 170; }
+bool is_white(const std::uint8_t* p) { return p[0] > 190 && p[1] > 190 && p[2] > 190; }
+
+const std::uint8_t* at(const display::Image& img, int x, int y) {
+  return img.rgba.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 4;
+}
+
+// Pixels in a box that satisfy pred.
+int count_in(const display::Image& img, const Box& b, const std::function<bool(const std::uint8_t*)>& pred) {
+  int n = 0;
+  for (int y = std::max(0, static_cast<int>(b.y0)); y < std::min(img.height, static_cast<int>(b.y1)); ++y)
+    for (int x = std::max(0, static_cast<int>(b.x0)); x < std::min(img.width, static_cast<int>(b.x1)); ++x) n += pred(at(img, x, y));
+  return n;
+}
+
+// Share of points along the segment with a red pixel within 2 px.
+double red_along(const display::Image& img, Point a, Point b) {
+  int hits = 0, samples = 0;
+  for (int i = 4; i <= 96; i += 2, ++samples) {
+    const float t = static_cast<float>(i) / 100.0f;
+    const Point p{a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
+    const Box near{p.x - 2.0f, p.y - 2.0f, p.x + 3.0f, p.y + 3.0f};
+    hits += count_in(img, near, is_red) > 0;
+  }
+  return static_cast<double>(hits) / samples;
+}
+
+class PfdRender : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto font = Font::load(kDefaultFontPath, 12);  // 18 px at 1024x768, scaled to 640x480
+    ASSERT_TRUE(font.ok()) << font.error().message;
+    font_ = std::make_unique<Font>(std::move(*font));
+  }
+  static void TearDownTestSuite() { font_.reset(); }
+  void SetUp() override {
+    auto platform = display::create_headless_platform();
+    ASSERT_TRUE(platform.ok()) << platform.error().message;
+    platform_ = std::move(*platform);
+    auto renderer = display::Renderer::create(*platform_, kWidth, kHeight);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    renderer_ = std::move(*renderer);
+  }
+
+  // Renders the state over the Kauai terrain; the terrain is removed, as svs run
+  // does, when attitude or position is not good.
+  display::Image render(const PfdState& s, const display::AircraftPose& pose = kauai_pose()) {
+    static const auto scene = load_kauai(120000);
+    EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
+    if (!scene.ok()) return {};
+    EXPECT_TRUE(renderer_->set_terrain(scene->mesh, *scene->frame, &scene->dem).ok());
+    display::Camera camera(*scene->frame, nullptr);
+    camera.set_viewport(kWidth, kHeight);
+    camera.set_pose(pose);
+    const PfdView view{kWidth, kHeight, camera.pixels_per_radian()};
+    const Overlay overlay = make_pfd_overlay(s, view, *font_);
+    const bool terrain = s.pitch_deg.good() && s.roll_deg.good() && s.position == Validity::kValid;
+    auto stats = renderer_->render(camera, &overlay, terrain);
+    EXPECT_TRUE(stats.ok()) << (stats.ok() ? "" : stats.error().message);
+    renderer_->finish();
+    auto image = renderer_->read_frame();
+    EXPECT_TRUE(image.ok());
+    return image.ok() ? std::move(*image) : display::Image{};
+  }
+
+  PfdLayout layout() const { return pfd_layout({kWidth, kHeight, 500.0}); }
+
+  void expect_golden(const std::string& name, const display::Image& image) {
+    const std::string path = kGoldenDir + name + ".png";
+    if (std::getenv("SVS_UPDATE_GOLDEN") != nullptr) {
+      ASSERT_TRUE(display::write_image(path, image).ok());
+      GTEST_SKIP() << "golden image rewritten: " << path;
+    }
+    auto golden = display::read_image_rgba(path);
+    ASSERT_TRUE(golden.ok()) << golden.error().message;
+    const ImageMatch m = compare_images(image, *golden);
+    EXPECT_TRUE(m.matches) << name << ": " << m;
+    if (!m.matches) {
+      const std::string actual = ::testing::TempDir() + "pfd_" + name + "_actual.png";
+      (void)display::write_image(actual, image);
+      ADD_FAILURE() << "actual frame written to " << actual;
+    }
+  }
+
+  static std::unique_ptr<Font> font_;
+  std::unique_ptr<display::Platform> platform_;
+  std::unique_ptr<display::Renderer> renderer_;
+};
+std::unique_ptr<Font> PfdRender::font_;
+
+PfdState with(PfdState s, const std::function<void(PfdState&)>& change) {
+  change(s);
+  return s;
+}
+
+display::AircraftPose climbing_right_turn_pose() {
+  auto p = kauai_pose();
+  p.pitch_deg = 6.0;
+  p.roll_deg = 20.0;
+  p.heading_deg = 75.0;
+  return p;
+}
+
+PfdState climbing_right_turn() {
+  return with(level_flight(), [](PfdState& s) {
+    s.pitch_deg = valid(6.0);
+    s.roll_deg = valid(20.0);
+    s.heading_deg = valid(75.0);
+    s.sideslip_deg = valid(1.5);
+    s.ias_kt = valid(128.0);
+    s.ias_trend_kt = valid(-6.0);
+    s.vs_fpm = valid(900.0);
+    s.fpa_deg = valid(3.5);
+    s.track_deg = valid(79.0);
+    s.radar_alt_ft = valid(3100.0);
+  });
+}
+}  // namespace
+
+TEST_F(PfdRender, RedCrossCoversTheAttitudeAreaWhenAttitudeFails) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  const Box a = layout().attitude;
+  const display::Image failed = render(with(level_flight(), [](PfdState& s) { s.roll_deg.validity = Validity::kFailed; }));
+  EXPECT_GT(red_along(failed, {a.x0, a.y0}, {a.x1, a.y1}), 0.9);
+  EXPECT_GT(red_along(failed, {a.x0, a.y1}, {a.x1, a.y0}), 0.9);
+  const display::Image good = render(level_flight());
+  EXPECT_LT(red_along(good, {a.x0, a.y0}, {a.x1, a.y1}), 0.1);
+}
+
+TEST_F(PfdRender, FlightPathMarkerAbsentBelow30KnotsAndPresentAbove) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  const PfdState fast = level_flight();
+  const terrain::LocalFrame frame(terrain::Geodetic{22.10, -159.60, 0.0});
+  display::Camera camera(frame, nullptr);
+  camera.set_viewport(kWidth, kHeight);
+  const PfdView camera_view{kWidth, kHeight, camera.pixels_per_radian()};
+  const auto fpm = flight_path_marker(fast, camera_view);
+  ASSERT_TRUE(fpm.has_value());
+  const Box around{fpm->x - 30.0f, fpm->y - 14.0f, fpm->x + 30.0f, fpm->y + 10.0f};
+  const int green_fast = count_in(render(fast), around, is_green);
+  const int green_slow = count_in(render(with(fast, [](PfdState& s) { s.ground_speed_kt = valid(25.0); })), around, is_green);
+  EXPECT_GT(green_fast, 40);
+  EXPECT_LT(green_slow, 5);
+}
+
+TEST_F(PfdRender, AltitudeTapeShowsTheAltitudeDigits) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  const PfdLayout l = layout();
+  const Box readout{l.altitude_tape.x0 + 6.0f * l.unit, l.centre.y - 14.0f * l.unit, l.altitude_tape.x1 - 2.0f * l.unit,
+                    l.centre.y + 14.0f * l.unit};
+  const int text_good = count_in(render(level_flight()), readout, is_white);
+  EXPECT_GT(text_good, 60);  // "6000" in white on black, plus the box outline
+  const display::Image failed = render(with(level_flight(), [](PfdState& s) { s.altitude_ft.validity = Validity::kFailed; }));
+  const Box tape = l.altitude_tape;
+  EXPECT_GT(red_along(failed, {tape.x0, tape.y0}, {tape.x1, tape.y1}), 0.9);
+  EXPECT_GT(count_in(failed, tape, is_red), 200);
+}
+
+TEST_F(PfdRender, GoldenLevelFlight) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  expect_golden("level_flight", render(level_flight()));
+}
+
+TEST_F(PfdRender, GoldenClimbingRightTurn) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  expect_golden("climbing_right_turn", render(climbing_right_turn(), climbing_right_turn_pose()));
+}
+
+TEST_F(PfdRender, GoldenFailures) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  expect_golden("attitude_fail", render(with(level_flight(), [](PfdState& s) { s.pitch_deg.validity = Validity::kFailed; })));
+  expect_golden("heading_fail", render(with(level_flight(), [](PfdState& s) { s.heading_deg.validity = Validity::kFailed; })));
+  expect_golden("gps_stale", render(with(level_flight(), [](PfdState& s) {
+                  s.position = Validity::kStale;
+                  s.ground_speed_kt.validity = Validity::kStale;
+                  s.track_deg.validity = Validity::kStale;
+                })));
+  expect_golden("altitude_fail", render(with(level_flight(), [](PfdState& s) { s.altitude_ft.validity = Validity::kFailed; })));
+  expect_golden("airspeed_fail", render(with(level_flight(), [](PfdState& s) { s.ias_kt.validity = Validity::kFailed; })));
+}
