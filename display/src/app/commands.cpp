@@ -148,10 +148,11 @@ Result<Tool> open_tool(const display::Config& cfg) {
   return Tool{std::move(*scene), std::move(*session), std::move(*font)};
 }
 
-// Renders one complete frame and writes it to path.
+// Renders one complete frame and writes it to path; font null = no symbology.
 Result<display::RenderStats> capture(display::Renderer& renderer, const display::Camera& camera,
-                                     const symbology::Font& font, const std::string& path) {
-  const symbology::Overlay overlay = pfd_overlay(camera, pfd_state(camera.pose()), font);
+                                     const symbology::Font* font, const std::string& path) {
+  const symbology::Overlay overlay =
+      font != nullptr ? pfd_overlay(camera, pfd_state(camera.pose()), *font) : symbology::Overlay{};
   auto stats = render_complete(renderer, camera, &overlay);
   if (!stats) return stats.error();
   renderer.finish();
@@ -167,7 +168,7 @@ int command_render(const display::Config& cfg) {
   auto tool = open_tool(cfg);
   if (!tool) return fail(tool.error());
   const display::Camera camera = make_camera(tool->scene, cfg);
-  auto stats = capture(*tool->session.renderer, camera, tool->font, cfg.render_output);
+  auto stats = capture(*tool->session.renderer, camera, &tool->font, cfg.render_output);
   if (!stats) return fail(stats.error());
   std::printf("svs render: %s (%lldx%lld, %zu triangles, stride %d, DEM %s)\n", cfg.render_output.c_str(),
               static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
@@ -186,7 +187,8 @@ int command_gallery(const display::Config& cfg, const std::string& out_dir) {
     entry_cfg.camera = entry.pose;
     tool->session.renderer->set_settings(entry.settings);
     const std::string path = (std::filesystem::path(out_dir) / (entry.name + ".png")).string();
-    auto stats = capture(*tool->session.renderer, make_camera(tool->scene, entry_cfg), tool->font, path);
+    // The gallery shows the terrain methods alone, without symbology over them.
+    auto stats = capture(*tool->session.renderer, make_camera(tool->scene, entry_cfg), nullptr, path);
     if (!stats) return fail(stats.error());
     std::printf("svs gallery: %-40s %s\n", path.c_str(), entry.description.c_str());
   }
