@@ -206,15 +206,8 @@ struct Datalink::Impl {
       p.bytes.assign(buf.begin(), buf.begin() + got);
       p.dst_port = ch.port;
       for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
-        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
-          std::uint32_t ovfl = 0;
-          std::memcpy(&ovfl, CMSG_DATA(c), sizeof ovfl);
-          note_kernel_drops(ch, ovfl);
-        } else if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
-          timeval tv{};
-          std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
-          p.wall_time_us = static_cast<std::int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
-        } else if (c->cmsg_level == IPPROTO_IP && c->cmsg_type == IP_PKTINFO) {
+        if (take_socket_cmsg(ch, c, p)) continue;
+        if (c->cmsg_level == IPPROTO_IP && c->cmsg_type == IP_PKTINFO) {
           in_pktinfo pi{};
           std::memcpy(&pi, CMSG_DATA(c), sizeof pi);
           std::memcpy(p.dst_addr.data(), &pi.ipi_addr, 4);
@@ -248,6 +241,26 @@ struct Datalink::Impl {
     }
   }
 
+  // The socket-level ancillary data every channel asks for: kernel drop
+  // counter (SO_RXQ_OVFL) and receive timestamp (SO_TIMESTAMP). False when
+  // the message is something else, for the caller to handle.
+  bool take_socket_cmsg(Channel& ch, cmsghdr* c, Packet& p) {
+    if (c->cmsg_level != SOL_SOCKET) return false;
+    if (c->cmsg_type == SO_RXQ_OVFL) {
+      std::uint32_t ovfl = 0;
+      std::memcpy(&ovfl, CMSG_DATA(c), sizeof ovfl);
+      note_kernel_drops(ch, ovfl);
+      return true;
+    }
+    if (c->cmsg_type == SO_TIMESTAMP) {
+      timeval tv{};
+      std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
+      p.wall_time_us = static_cast<std::int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
+      return true;
+    }
+    return false;
+  }
+
   void drain_can(std::size_t index) {
     Channel& ch = *channels[index];
     alignas(cmsghdr) std::array<char, 128> control;
@@ -268,15 +281,7 @@ struct Datalink::Impl {
       p.receive_time = Clock::now();
       p.wall_time_us = wall_now_us();
       for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
-        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
-          std::uint32_t ovfl = 0;
-          std::memcpy(&ovfl, CMSG_DATA(c), sizeof ovfl);
-          note_kernel_drops(ch, ovfl);
-        } else if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_TIMESTAMP) {
-          timeval tv{};
-          std::memcpy(&tv, CMSG_DATA(c), sizeof tv);
-          p.wall_time_us = static_cast<std::int64_t>(tv.tv_sec) * 1000000 + tv.tv_usec;
-        }
+        take_socket_cmsg(ch, c, p);
       }
       if (cf.can_id & CAN_ERR_FLAG) continue;  // error frames are not data
       p.frame.extended = (cf.can_id & CAN_EFF_FLAG) != 0;
