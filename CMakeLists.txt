@@ -52,6 +52,7 @@ add_subdirectory(datalink)
 add_subdirectory(symbology)
 add_subdirectory(sim)
 add_subdirectory(display)
+add_subdirectory(app)
 
 if(SVS_BUILD_TESTS)
   enable_testing()

@@ -11,6 +11,6 @@ bash scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
 if [[ $# -gt 0 ]]; then
-  exec ./build/release/display/svs "$@"
+  exec ./build/release/app/svs "$@"
 fi
-exec ./build/release/display/svs replay default --out svs-replay
+exec ./build/release/app/svs replay default --out svs-replay

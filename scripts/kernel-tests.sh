@@ -123,10 +123,10 @@ export SVS_REQUIRE_KERNEL=1 PATH=/usr/bin:/usr/sbin HOME=/tmp
 echo "guest: kernel \$(\$B uname -r), gpio-sim chip \$SVS_GPIO_SIM_CHIP at \$SVS_GPIO_SIM_DIR"
 /build/$BIN_REL --gtest_color=no
 echo "RESULT=\$?"
-if [ -x /build/display/svs ] && [ -f /shared/data/dem/N22W160.hgt ]; then
+if [ -x /build/app/svs ] && [ -f /shared/data/dem/N22W160.hgt ]; then
   # Latency is measured on the virtual clock, so the emulated CPU (TCG, ~1 s a
   # frame at 160x120) does not change it: at 5 Hz it stays under 400 ms.
-  /build/display/svs replay /src/sim/scenarios/kauai-princeville-can.toml --can vcan0 --size 160x120 --rate 5 \\
+  /build/app/svs replay /src/sim/scenarios/kauai-princeville-can.toml --can vcan0 --size 160x120 --rate 5 \\
     --max-duration 6 --max-latency-ms 400 --out /tmp/replay-can
   echo "REPLAY=\$?"
 else

@@ -1,4 +1,14 @@
+# The built-in scenario (svs replay default) is sim/scenarios/default.toml,
+# embedded at build as the shaders are.
+set(svs_default_scenario_header ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scenario.h)
+add_custom_command(OUTPUT ${svs_default_scenario_header}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/scenarios/default.toml
+          -DOUTPUT=${svs_default_scenario_header} -DNAME=kDefaultScenarioToml -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/default.toml ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding sim/scenarios/default.toml"
+  VERBATIM)
 add_library(svs_sim
+  ${svs_default_scenario_header}
   src/scripted_flight.cpp
   src/scenario.cpp
   src/approach.cpp
@@ -7,7 +17,7 @@ add_library(svs_sim
   src/weather_cells.cpp
   src/simulator.cpp)
 add_library(svs::sim ALIAS svs_sim)
-target_include_directories(svs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
+target_include_directories(svs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(svs_sim PUBLIC svs::core svs::terrain svs::datalink glm::glm
   PRIVATE svs_warnings tomlplusplus::tomlplusplus)
 

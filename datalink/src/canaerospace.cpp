@@ -1,4 +1,5 @@
 #include "svs/datalink/canaerospace.h"
+#include "svs/core/units.h"
 
 #include <bit>
 #include <cmath>
@@ -11,10 +12,8 @@ namespace svs::datalink {
 using namespace detail;
 
 namespace {
-
-constexpr double kFtPerM = 1.0 / 0.3048;
-constexpr double kKtPerMps = 3600.0 / 1852.0;
-constexpr double kFpmPerMps = 60.0 / 0.3048;
+constexpr double kKtPerMps = 3600.0 / units::kMetresPerNm;
+constexpr double kFpmPerMps = 60.0 / units::kFeetToMetres;
 
 struct CanasId {
   std::uint16_t id;
@@ -30,16 +29,16 @@ constexpr CanasId kIds[] = {
     {315, ValueId::kIndicatedAirspeed, kKtPerMps},
     {316, ValueId::kTrueAirspeed, kKtPerMps},
     {319, ValueId::kBaroSetting, 1.0},
-    {320, ValueId::kAltitudeMsl, kFtPerM},
+    {320, ValueId::kAltitudeMsl, units::kMetresToFeet},
     {321, ValueId::kHeading, 1.0},
-    {322, ValueId::kPressureAltitude, kFtPerM},
+    {322, ValueId::kPressureAltitude, units::kMetresToFeet},
     {328, ValueId::kAngleOfAttack, 1.0},
     {1036, ValueId::kLatitude, 1.0},
     {1037, ValueId::kLongitude, 1.0},
-    {1038, ValueId::kHeightEllipsoid, kFtPerM},
+    {1038, ValueId::kHeightEllipsoid, units::kMetresToFeet},
     {1039, ValueId::kGroundSpeed, kKtPerMps},
     {1040, ValueId::kTrack, 1.0},
-    {1070, ValueId::kRadioHeight, kFtPerM},
+    {1070, ValueId::kRadioHeight, units::kMetresToFeet},
 };
 
 const CanasId* find_id(std::uint16_t id) {

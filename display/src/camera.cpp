@@ -1,5 +1,6 @@
 #include "svs/display/camera.h"
 
+#include <cassert>
 #include <cmath>
 
 #include <glm/ext/matrix_clip_space.hpp>
@@ -25,6 +26,7 @@ Camera::Camera(const terrain::LocalFrame& scene, const terrain::GeoidModel* geoi
 }
 
 void Camera::set_viewport(int width_px, int height_px) {
+  assert(width_px > 0 && height_px > 0);
   width_px_ = width_px;
   height_px_ = height_px;
 }

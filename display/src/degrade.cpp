@@ -1,32 +1,45 @@
 #include "svs/display/degrade.h"
 
+#include <cassert>
 #include <algorithm>
 #include <cstdio>
 
+#include "svs/display/pass_registry.h"
+
 namespace svs::display {
 
+// The sheddable passes of the pass table, then the finer steps inside passes.
 const std::vector<std::string>& degrade_step_names() {
-  static const std::vector<std::string> names{"dof", "volumetric", "contours", "fog", "glyphs", "tau"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const PassInfo& p : post_passes()) {
+      if (p.sheddable) v.emplace_back(p.name);
+    }
+    for (const char* step : {"contours", "glyphs", "tau"}) v.emplace_back(step);
+    return v;
+  }();
   return names;
 }
 
 namespace {
 
+// A sheddable pass of the pass table, or null for the finer steps.
+const PassInfo* sheddable_pass(const std::string& name) {
+  const PassInfo* p = find_post_pass(name);
+  return p != nullptr && p->sheddable && p->flag != nullptr ? p : nullptr;
+}
+
 // Whether shedding the named step changes anything for these settings.
 bool sheds_something(const std::string& name, const RenderSettings& s) {
-  if (name == "dof") return s.dof.enabled;
-  if (name == "volumetric") return s.volumetric.enabled;
+  if (const PassInfo* p = sheddable_pass(name)) return pass_switched_on(*p, s);
   if (name == "contours") return s.edges.enabled && s.edges.suggestive_contours;
-  if (name == "fog") return s.fog.enabled;
   if (name == "glyphs") return s.weather.enabled && s.weather.wind_glyphs && s.weather.max_glyphs > 0;
   return false;
 }
 
 void shed(const std::string& name, RenderSettings& s) {
-  if (name == "dof") s.dof.enabled = false;
-  else if (name == "volumetric") s.volumetric.enabled = false;
+  if (const PassInfo* p = sheddable_pass(name)) p->flag(s) = false;
   else if (name == "contours") s.edges.suggestive_contours = false;
-  else if (name == "fog") s.fog.enabled = false;
   else if (name == "glyphs") s.weather.wind_glyphs = false;
 }
 
@@ -36,6 +49,7 @@ DegradePolicy::DegradePolicy(DegradeSettings settings, double period_s, const Re
                              bool has_lod)
     : settings_(std::move(settings)), period_ms_(period_s * 1000.0), has_lod_(has_lod), base_(base), base_tau_px_(tau_px),
       current_(base), tau_px_(tau_px) {
+  assert(period_s > 0.0);
   rebuild();
 }
 

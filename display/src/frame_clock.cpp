@@ -1,5 +1,6 @@
 #include "svs/display/frame_clock.h"
 
+#include <cassert>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,7 +9,7 @@
 
 namespace svs::display {
 
-FrameClock::FrameClock(double rate_hz) : rate_hz_(rate_hz), period_s_(1.0 / rate_hz) {}
+FrameClock::FrameClock(double rate_hz) : rate_hz_(rate_hz), period_s_(1.0 / rate_hz) { assert(rate_hz > 0.0); }
 
 TimePoint FrameClock::begin_frame() {
   const TimePoint now = Clock::now();

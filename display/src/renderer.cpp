@@ -1,6 +1,7 @@
 #include "svs/display/renderer.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <optional>
 #include <string_view>
@@ -10,19 +11,13 @@
 
 #include "gbuffer.h"
 #include "gl/gl_objects.h"
-#include "passes/aerial_pass.h"
-#include "passes/dof_pass.h"
-#include "passes/edge_pass.h"
-#include "passes/fog_pass.h"
 #include "passes/fused_pass.h"
 #include "passes/geo_layers.h"
-#include "passes/grid_pass.h"
 #include "passes/overlay_pass.h"
-#include "passes/shading_pass.h"
+#include "passes/pass_registry.h"
 #include "passes/terrain_lod_pass.h"
 #include "passes/terrain_coverage_pass.h"
 #include "passes/terrain_pass.h"
-#include "passes/volumetric_pass.h"
 #include "passes/weather_pass.h"
 #include "svs/core/clock.h"
 #include "svs/display/atmosphere.h"
@@ -30,6 +25,7 @@
 #include "svs/terrain/lod_selector.h"
 #include "svs/terrain/pyramid.h"
 #include "svs/terrain/tile_pager.h"
+#include "svs/core/units.h"
 #include "terrain_vertices.h"
 
 #include <spdlog/spdlog.h>
@@ -75,6 +71,7 @@ struct Renderer::Impl {
     std::unique_ptr<terrain::TilePager> pager;
     std::optional<TerrainLodPass> pass;
     LodSettings settings;
+    double configured_tau_px = 1.0;  // settings.tau_px as set up; a frame may ask for another
     std::optional<glm::dvec3> last_eye;
     std::size_t failures_total = 0;
   };
@@ -197,8 +194,8 @@ void Renderer::Impl::draw_lod(const Camera& camera, double eye_height_m, RenderS
   const TerrainLodDrawStats drawn = l.pass->draw(camera, lighting, selection, pager, params, [&](GLuint program) {
     glUniform1i(glGetUniformLocation(program, "u_scheme"), static_cast<int>(c.scheme));
     glUniform1f(glGetUniformLocation(program, "u_aircraft_height_m"), static_cast<float>(eye_height_m));
-    glUniform1f(glGetUniformLocation(program, "u_red_below_m"), static_cast<float>(c.red_below_ft * 0.3048));
-    glUniform1f(glGetUniformLocation(program, "u_yellow_below_m"), static_cast<float>(c.yellow_below_ft * 0.3048));
+    glUniform1f(glGetUniformLocation(program, "u_red_below_m"), static_cast<float>(c.red_below_ft * units::kFeetToMetres));
+    glUniform1f(glGetUniformLocation(program, "u_yellow_below_m"), static_cast<float>(c.yellow_below_ft * units::kFeetToMetres));
   });
   l.pass->release_unused();
   stats.triangles = drawn.triangles;
@@ -224,18 +221,16 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Platform& platform, int width
   auto coverage = TerrainCoveragePass::create();
   if (!coverage) return coverage.error();
   impl->coverage.emplace(std::move(*coverage));
-  for (auto create : {ShadingPass::create, EdgePass::create, GridPass::create, AerialPass::create, FogPass::create,
-                      DofPass::create, VolumetricPass::create}) {
-    auto pass = create();
-    if (!pass) return pass.error();
-    impl->passes.push_back(std::move(*pass));
-  }
   auto weather = WeatherLayers::create();
   if (!weather) return weather.error();
   impl->weather = *weather;
-  auto weather_pass = WeatherPass::create(impl->weather);
-  if (!weather_pass) return weather_pass.error();
-  impl->passes.push_back(std::move(*weather_pass));
+  const PassDeps deps{impl->weather};
+  for (const PassEntry& entry : pass_entries()) {  // every post pass of the pass table
+    auto pass = entry.create(deps);
+    if (!pass) return pass.error();
+    assert(entry.info.name == (*pass)->name());
+    impl->passes.push_back(std::move(*pass));
+  }
   auto layers = GeoLayers::create();
   if (!layers) return layers.error();
   impl->layers = std::move(*layers);
@@ -279,6 +274,7 @@ Status Renderer::set_terrain_pyramid(const std::string& path, const terrain::Loc
   if (!pass) return pass.error();
   lod->pass.emplace(std::move(*pass));
   lod->settings = settings;
+  lod->configured_tau_px = settings.tau_px;
   impl_->scene_origin = frame.origin();
   impl_->lod = std::move(lod);
   impl_->layers->set_terrain_heights(std::nullopt);  // distance lines end by the depth test alone
@@ -289,32 +285,23 @@ void Renderer::wait_for_paging() {
   if (impl_->lod) impl_->lod->pager->wait_idle();
 }
 
-bool Renderer::set_lod_tau_px(double tau_px) {
-  if (!impl_->lod || !(tau_px > 0.0)) return false;
-  impl_->lod->settings.tau_px = tau_px;
-  return true;
-}
-
-void Renderer::set_settings(const RenderSettings& settings) { impl_->settings = settings; }
-const RenderSettings& Renderer::settings() const { return impl_->settings; }
-
 void Renderer::set_trajectory(const Trajectory& path) { impl_->layers->set_trajectory(path); }
 void Renderer::set_runways(const std::vector<terrain::Runway>& runways, const LandingRunway& landing) {
   impl_->layers->set_runways(runways, landing);
 }
-void Renderer::set_traffic(const std::vector<TrafficTarget>& traffic) { impl_->layers->set_traffic(traffic); }
 
-void Renderer::set_weather(std::shared_ptr<const datalink::WeatherGrid> grid,
-                           std::shared_ptr<const datalink::HazardSet> hazards) {
-  impl_->weather->set(std::move(grid), std::move(hazards));
-}
 void Renderer::set_legend_font(const symbology::Font& font) { impl_->legend_font = font; }
-void Renderer::set_weather(const datalink::WeatherGrid& grid, const datalink::HazardSet& hazards) {
-  set_weather(std::make_shared<const datalink::WeatherGrid>(grid), std::make_shared<const datalink::HazardSet>(hazards));
-}
-
-Result<RenderStats> Renderer::render(const Camera& camera, const symbology::Overlay* overlay, bool draw_terrain) {
+Result<RenderStats> Renderer::render(const FrameView& view) {
+  assert(view.camera != nullptr);
   Impl& m = *impl_;
+  // The frame's own inputs; nothing else changes between frames.
+  m.settings = view.settings;
+  if (m.lod) m.lod->settings.tau_px = view.lod_tau_px > 0.0 ? view.lod_tau_px : m.lod->configured_tau_px;
+  m.layers->set_traffic(view.traffic);
+  m.weather->set(view.weather_grid, view.hazards);  // the same pointers again cost nothing
+  const Camera& camera = *view.camera;
+  const symbology::Overlay* overlay = view.overlay;
+  const bool draw_terrain = view.draw_terrain;
   const GBuffer& g = *m.gbuffer;
   RenderStats stats;
   const RenderSettings& settings = m.settings;
@@ -348,7 +335,7 @@ Result<RenderStats> Renderer::render(const Camera& camera, const symbology::Over
   };
   begin_query();
 
-  const double eye_height_m = camera.pose().altitude_ft_msl * 0.3048;
+  const double eye_height_m = camera.pose().altitude_ft_msl * units::kFeetToMetres;
   m.update_atmosphere(eye_height_m);
   FrameContext frame;
   frame.camera = &camera;

@@ -1,5 +1,6 @@
 // aircraft.cpp — point-mass dynamics, autopilot and wind (svs/sim/aircraft.h).
 #include "svs/sim/aircraft.h"
+#include "svs/core/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +14,6 @@ namespace {
 
 constexpr double kG = 9.80665;
 constexpr double kKtToMps = 0.514444;
-constexpr double kFtToM = 0.3048;
-constexpr double kNmToM = 1852.0;
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kGustTimeConstantS = 2.0;
 
 double wrap_pi(double a) {
@@ -27,7 +25,7 @@ double wrap_pi(double a) {
 
 // Wind "from" direction and speed -> velocity (towards east, north).
 glm::dvec2 wind_vector(double from_deg, double speed_kt) {
-  const double to = (from_deg + 180.0) * kDeg;
+  const double to = (from_deg + 180.0) * units::kDeg;
   return glm::dvec2{std::sin(to), std::cos(to)} * (speed_kt * kKtToMps);
 }
 
@@ -85,9 +83,9 @@ Aircraft::Aircraft(const Scenario& scenario, const ApproachPath& path, TerrainHe
     state_.remaining_m = pts.front().remaining_m;
   }
   ias_mps_ = scheduled_ias_kt(state_.remaining_m) * kKtToMps;
-  wind_now_ = wind_.steady(state_.enu.z / kFtToM);
+  wind_now_ = wind_.steady(state_.enu.z / units::kFeetToMetres);
   // Start crabbed into the wind so the first seconds are not a correction.
-  const double tas = ias_mps_ * (1.0 + 0.02 * state_.enu.z / kFtToM / 1000.0);
+  const double tas = ias_mps_ * (1.0 + 0.02 * state_.enu.z / units::kFeetToMetres / 1000.0);
   const glm::dvec2 w(wind_now_);
   const glm::dvec2 along{std::sin(heading_rad_), std::cos(heading_rad_)};
   const double cross = along.x * w.y - along.y * w.x;
@@ -98,7 +96,7 @@ Aircraft::Aircraft(const Scenario& scenario, const ApproachPath& path, TerrainHe
 
 double Aircraft::scheduled_ias_kt(double remaining_m) const {
   const auto& s = scenario_.speeds;  // ascending distance
-  const double d = remaining_m / kNmToM;
+  const double d = remaining_m / units::kMetresPerNm;
   if (d <= s.front().distance_nm) return s.front().ias_kt;
   for (std::size_t i = 1; i < s.size(); ++i) {
     if (d <= s[i].distance_nm) {
@@ -111,7 +109,7 @@ double Aircraft::scheduled_ias_kt(double remaining_m) const {
 
 void Aircraft::step() {
   const double dt = kStepS;
-  const double alt_ft = state_.enu.z / kFtToM;
+  const double alt_ft = state_.enu.z / units::kFeetToMetres;
   wind_now_ = wind_.step(alt_ft, dt);
   const double tas = std::max(20.0, ias_mps_ * (1.0 + 0.02 * alt_ft / 1000.0));  // 2 % per 1000 ft
 
@@ -123,10 +121,10 @@ void Aircraft::step() {
   const glm::dvec2 to_aim = g.aim - glm::dvec2(state_.enu);
   const double eta = wrap_pi(std::atan2(to_aim.x, to_aim.y) - std::atan2(ground_velocity_.x, ground_velocity_.y));
   const double lateral_accel = 2.0 * vg * vg / std::max(l1, glm::length(to_aim)) * std::sin(eta);
-  const double max_bank = (scenario_.approach.turn_bank_deg + 5.0) * kDeg;
+  const double max_bank = (scenario_.approach.turn_bank_deg + 5.0) * units::kDeg;
   const double bank_cmd = std::clamp(std::atan(lateral_accel / kG), -max_bank, max_bank);
   // Roll: first order (0.8 s) with a 10 deg/s rate limit.
-  const double roll_rate = std::clamp((bank_cmd - bank_rad_) / 0.8, -10.0 * kDeg, 10.0 * kDeg);
+  const double roll_rate = std::clamp((bank_cmd - bank_rad_) / 0.8, -10.0 * units::kDeg, 10.0 * units::kDeg);
   bank_rad_ += roll_rate * dt;
   heading_rad_ = wrap_pi(heading_rad_ + kG * std::tan(bank_rad_) / tas * dt);
 
@@ -150,33 +148,33 @@ void Aircraft::step() {
 
 void Aircraft::update_outputs() {
   AircraftState& s = state_;
-  const double alt_ft = s.enu.z / kFtToM;
+  const double alt_ft = s.enu.z / units::kFeetToMetres;
   const double tas = std::max(20.0, ias_mps_ * (1.0 + 0.02 * alt_ft / 1000.0));
   const terrain::Geodetic geo = path_.frame().to_geodetic({s.enu.x, s.enu.y, 0.0});
   s.position = {geo.lat_deg, geo.lon_deg, alt_ft};
   s.height_ellipsoid_ft = alt_ft;
-  s.heading_deg = wrap_360(heading_rad_ / kDeg);
-  s.roll_deg = bank_rad_ / kDeg;
+  s.heading_deg = wrap_360(heading_rad_ / units::kDeg);
+  s.roll_deg = bank_rad_ / units::kDeg;
   s.ias_kt = ias_mps_ / kKtToMps;
   s.tas_kt = tas / kKtToMps;
   s.ground_speed_kt = glm::length(ground_velocity_) / kKtToMps;
-  s.track_deg = wrap_360(std::atan2(ground_velocity_.x, ground_velocity_.y) / kDeg);
+  s.track_deg = wrap_360(std::atan2(ground_velocity_.x, ground_velocity_.y) / units::kDeg);
   const double climb = vs_mps_ + wind_now_.z;
-  s.vs_fpm = climb / kFtToM * 60.0;
-  s.fpa_deg = std::atan2(climb, std::max(1.0, glm::length(ground_velocity_))) / kDeg;
+  s.vs_fpm = climb / units::kFeetToMetres * 60.0;
+  s.fpa_deg = std::atan2(climb, std::max(1.0, glm::length(ground_velocity_))) / units::kDeg;
   // Lift model: AoA 4 deg at 130 kt IAS in level flight, scaling with 1/V^2 and the load factor.
   const double ias_kt = std::max(50.0, s.ias_kt);
   s.aoa_deg = 4.0 * (130.0 / ias_kt) * (130.0 / ias_kt) / std::cos(bank_rad_);
-  const double air_path_deg = std::asin(std::clamp(vs_mps_ / tas, -1.0, 1.0)) / kDeg;
+  const double air_path_deg = std::asin(std::clamp(vs_mps_ / tas, -1.0, 1.0)) / units::kDeg;
   s.pitch_deg = air_path_deg + s.aoa_deg * std::cos(bank_rad_);
   s.sideslip_deg = 0.0;  // coordinated
   s.pressure_altitude_ft = alt_ft + (1013.25 - s.baro_hpa) * 27.0;  // ~27 ft per hPa near sea level
   const glm::dvec3 w = wind_.steady(alt_ft);
   s.wind_kt = glm::length(glm::dvec2(w)) / kKtToMps;
-  s.wind_from_deg = wrap_360(std::atan2(-w.x, -w.y) / kDeg);
+  s.wind_from_deg = wrap_360(std::atan2(-w.x, -w.y) / units::kDeg);
   s.radio_height_ft.reset();
   if (terrain_) {
-    if (const auto h = terrain_(geo.lat_deg, geo.lon_deg)) s.radio_height_ft = (s.enu.z - *h) / kFtToM;
+    if (const auto h = terrain_(geo.lat_deg, geo.lon_deg)) s.radio_height_ft = (s.enu.z - *h) / units::kFeetToMetres;
   }
 }
 

@@ -1,5 +1,6 @@
 // approach.cpp — approach path geometry and guidance (svs/sim/approach.h).
 #include "svs/sim/approach.h"
+#include "svs/core/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,9 +13,6 @@ namespace svs::sim {
 namespace {
 
 constexpr double kG = 9.80665;
-constexpr double kFtToM = 0.3048;
-constexpr double kNmToM = 1852.0;
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kSampleM = 25.0;
 
 glm::dvec2 direction(double heading_rad) { return {std::sin(heading_rad), std::cos(heading_rad)}; }
@@ -26,17 +24,17 @@ ApproachPath::ApproachPath(const RunwaySpec& runway)
 
 ApproachPath ApproachPath::straight_in(const RunwaySpec& runway, const ApproachSpec& a, double ground_speed_mps) {
   ApproachPath path(runway);
-  const double course = runway.heading_true_deg * kDeg;
+  const double course = runway.heading_true_deg * units::kDeg;
   const glm::dvec2 c = direction(course);  // towards the threshold, along the final course
-  const double tan_gs = std::tan(a.glideslope_deg * kDeg);
-  const double thr_height = runway.elevation_ft * kFtToM + a.threshold_crossing_height_ft * kFtToM;
-  const double final_m = a.final_nm * kNmToM;
+  const double tan_gs = std::tan(a.glideslope_deg * units::kDeg);
+  const double thr_height = runway.elevation_ft * units::kFeetToMetres + a.threshold_crossing_height_ft * units::kFeetToMetres;
+  const double final_m = a.final_nm * units::kMetresPerNm;
   const double faf_height = thr_height + final_m * tan_gs;
   std::vector<glm::dvec3> pts;  // from the start towards the threshold
 
-  const double delta = std::abs(a.intercept_deg) * kDeg;  // the turn onto final
+  const double delta = std::abs(a.intercept_deg) * units::kDeg;  // the turn onto final
   if (a.intermediate_nm > 0.0 && delta > 1e-6) {
-    const double radius = ground_speed_mps * ground_speed_mps / (kG * std::tan(a.turn_bank_deg * kDeg));
+    const double radius = ground_speed_mps * ground_speed_mps / (kG * std::tan(a.turn_bank_deg * units::kDeg));
     const double tangent = radius * std::tan(delta / 2.0);
     // The legs meet at a vertex `tangent` before the FAF, so the turn ends at the FAF.
     const glm::dvec2 vertex = -c * (final_m + tangent);
@@ -46,8 +44,8 @@ ApproachPath ApproachPath::straight_in(const RunwaySpec& runway, const ApproachS
     const double inbound = course + sign * delta;  // intermediate leg heading
     const glm::dvec2 d_in = direction(inbound);
     const glm::dvec2 turn_start = vertex - d_in * tangent;
-    const glm::dvec2 start = turn_start - d_in * (a.intermediate_nm * kNmToM);
-    const double leg = a.intermediate_nm * kNmToM;
+    const glm::dvec2 start = turn_start - d_in * (a.intermediate_nm * units::kMetresPerNm);
+    const double leg = a.intermediate_nm * units::kMetresPerNm;
     for (double s = 0.0; s < leg; s += kSampleM) {
       const glm::dvec2 p = start + d_in * s;
       pts.push_back({p.x, p.y, faf_height});

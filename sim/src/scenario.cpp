@@ -10,91 +10,13 @@
 
 #include <toml++/toml.h>
 
+#include "default_scenario.h"  // generated: sim/scenarios/default.toml
 #include "svs/terrain/procedural.h"
 #include "svs/terrain/runways.h"
+#include "svs/core/units.h"
 
 namespace svs::sim {
 namespace {
-
-constexpr double kFtPerM = 3.280839895;
-constexpr double kMPerNm = 1852.0;
-
-// The built-in scenario (svs replay default, the README's demo).
-constexpr std::string_view kDefaultScenario = R"(# Built-in scenario: procedural terrain, no data files needed.
-name = "default"
-description = "Procedural valley: level intermediate segment, turn to final, 3-degree glideslope to a runway on the valley floor, a thunderstorm cell near final; sent over loopback UDP (X-Plane DATA, GDL90, weather)."
-duration_s = 0          # until the threshold
-seed = 7
-frame_rate_hz = 30
-width_px = 1024
-height_px = 768
-
-[terrain]
-dem = "procedural"
-procedural_seed = 1
-procedural_lat_deg = 46.5
-procedural_lon_deg = 8.0
-
-[runway]
-procedural_site = true  # on the valley floor of the procedural terrain
-airport = "SVS1"
-ident = "VAL"
-length_m = 2200
-width_m = 45
-
-[approach]
-kind = "straight_in"
-glideslope_deg = 3.0
-threshold_crossing_height_ft = 50
-final_nm = 4.0
-intermediate_nm = 2.0
-intercept_deg = -30     # from the right of the course: clear of the valley's north wall
-turn_bank_deg = 20
-
-[[speeds]]
-distance_nm = 8
-ias_kt = 160
-[[speeds]]
-distance_nm = 4
-ias_kt = 140
-[[speeds]]
-distance_nm = 0
-ias_kt = 125
-
-[wind]
-from_deg = 250
-speed_kt = 8
-turbulence_mps = 0.4
-[[wind.layers]]
-altitude_ft = 3000
-from_deg = 270
-speed_kt = 15
-
-[[weather.cells]]
-name = "CB near final"
-along_nm = 2.5          # from the threshold, back along the final course
-right_nm = -1.4         # left of the course, looking at the runway
-radius_nm = 1.6
-peak_dbz = 55
-growth_dbz_per_min = 1.5
-motion_from_deg = 270
-motion_kt = 10
-base_ft = 1000
-top_ft = 35000
-
-[weather]
-period_s = 5
-
-[datalink]
-profile = "udp"
-
-[capture]
-every_s = 0
-contact_sheet_frames = 12
-
-[checks]
-max_latency_ms = 250
-)";
 
 std::string where(const toml::node& n, const std::string& origin) {
   const auto& s = n.source().begin;
@@ -245,8 +167,8 @@ Status parse_runway(const toml::table& t, Scenario& sc, const Reader& r) {
     rw.lon_deg = end.lon_deg;
     rw.elevation_ft = end.elevation_ft;
     rw.heading_true_deg = end.heading_true_deg;
-    if (!t.contains("length_m") && runway.length_ft > 0) rw.length_m = runway.length_ft / kFtPerM;
-    if (!t.contains("width_m") && runway.width_ft > 0) rw.width_m = runway.width_ft / kFtPerM;
+    if (!t.contains("length_m") && runway.length_ft > 0) rw.length_m = runway.length_ft / units::kMetresToFeet;
+    if (!t.contains("width_m") && runway.width_ft > 0) rw.width_m = runway.width_ft / units::kMetresToFeet;
   } else if (procedural_site) {
     if (!sc.terrain.procedural()) return make_error(ErrorCode::kConfig, r.origin() + ": runway.procedural_site needs terrain.dem = \"procedural\"");
     terrain::ProceduralParams p;
@@ -260,7 +182,7 @@ Status parse_runway(const toml::table& t, Scenario& sc, const Reader& r) {
     centre.lat_deg = site.lat_deg;
     centre.lon_deg = site.lon_deg;
     std::tie(rw.lat_deg, rw.lon_deg) = offset_from_threshold(centre, rw.length_m / 2.0, 0.0);
-    rw.elevation_ft = site.elevation_m * kFtPerM;
+    rw.elevation_ft = site.elevation_m * units::kMetresToFeet;
   } else {
     for (const char* key : {"lat_deg", "lon_deg", "elevation_ft", "heading_true_deg"}) {
       if (!t.contains(key)) return make_error(ErrorCode::kConfig, r.origin() + ": runway." + key + " is required with an inline runway");
@@ -369,7 +291,7 @@ std::filesystem::path Scenario::resolve(const std::string& relative) const {
   return p.is_absolute() || base_dir.empty() ? p : base_dir / p;
 }
 
-std::string_view default_scenario_toml() { return kDefaultScenario; }
+std::string_view default_scenario_toml() { return kDefaultScenarioToml; }
 
 Result<Scenario> parse_scenario(std::string_view toml_text, const std::filesystem::path& base_dir, const std::string& origin) {
   toml::table root;
@@ -476,7 +398,7 @@ Result<Scenario> parse_scenario(std::string_view toml_text, const std::filesyste
         double along = 0, right = 0;
         SVS_TRY(r.number(*t, "along_nm", along, T));
         SVS_TRY(r.number(*t, "right_nm", right, T));
-        std::tie(c.lat_deg, c.lon_deg) = offset_from_threshold(sc.runway, along * kMPerNm, right * kMPerNm);
+        std::tie(c.lat_deg, c.lon_deg) = offset_from_threshold(sc.runway, along * units::kMetresPerNm, right * units::kMetresPerNm);
       }
       SVS_TRY(r.number(*t, "radius_nm", c.radius_nm, T));
       SVS_TRY(r.number(*t, "peak_dbz", c.peak_dbz, T));
@@ -579,7 +501,7 @@ Result<Scenario> parse_scenario(std::string_view toml_text, const std::filesyste
 }
 
 Result<Scenario> load_scenario(const std::string& path_or_name) {
-  if (path_or_name == "default") return parse_scenario(kDefaultScenario, {}, "default");
+  if (path_or_name == "default") return parse_scenario(kDefaultScenarioToml, {}, "default");
   std::ifstream file(path_or_name, std::ios::binary);
   if (!file) return make_error(ErrorCode::kIo, "cannot open scenario " + path_or_name);
   std::ostringstream text;

@@ -1,6 +1,7 @@
 // simulator.cpp — scenario run and transmitters (svs/sim/simulator.h).
 #include "svs/sim/simulator.h"
 
+#include <cassert>
 #include <algorithm>
 #include <cmath>
 
@@ -10,6 +11,7 @@
 #include "svs/datalink/gdl90.h"
 #include "svs/datalink/weather.h"
 #include "svs/datalink/xplane.h"
+#include "svs/core/units.h"
 
 namespace svs::sim {
 namespace {
@@ -18,7 +20,6 @@ using datalink::CanFrame;
 using datalink::Protocol;
 
 constexpr double kKtToMps = 0.514444;
-constexpr double kFtToM = 0.3048;
 
 std::size_t slot(Protocol p) { return static_cast<std::size_t>(p); }
 
@@ -90,7 +91,7 @@ Result<std::unique_ptr<Simulator>> Simulator::create(const Scenario& scenario, T
       if (s.t_s < sc.approach.track_start_s) continue;
       glm::dvec3 p = sim->path_->frame().to_enu({s.lat_deg, s.lon_deg, 0.0});
       const auto alt = s.msl_altitude_ft ? s.msl_altitude_ft : s.geo_altitude_ft ? s.geo_altitude_ft : s.baro_altitude_ft;
-      p.z = alt.value_or(0.0) * kFtToM;
+      p.z = alt.value_or(0.0) * units::kFeetToMetres;
       pts.push_back(p);
     }
     if (pts.size() < 2) return make_error(ErrorCode::kConfig, sc.approach.track_file + ": track_start_s leaves fewer than two samples");
@@ -124,6 +125,7 @@ std::vector<std::string> Simulator::active_failures(double t_s) const {
 }
 
 std::vector<Outgoing> Simulator::advance_to(double t_s) {
+  assert(t_s + 1e-9 >= t_s_ && "the simulator's clock only goes forward");
   std::vector<Outgoing> out;
   const auto emit_due = [&] {
     for (Stream& s : streams_) {

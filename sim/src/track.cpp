@@ -1,5 +1,6 @@
 // track.cpp — recorded tracks (svs/sim/track.h).
 #include "svs/sim/track.h"
+#include "svs/core/units.h"
 
 #include <algorithm>
 #include <charconv>
@@ -12,10 +13,7 @@
 
 namespace svs::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kKtToMps = 0.514444;
-constexpr double kFtToM = 0.3048;
 constexpr double kG = 9.80665;
 constexpr std::size_t kMaxErrors = 8;
 
@@ -239,13 +237,13 @@ AircraftState TrackPlayer::at(double t_s) const {
   s.pressure_altitude_ft = baro.value_or(s.position.altitude_ft_msl);
   s.baro_hpa = lerp(a.baro_hpa, b.baro_hpa, t).value_or(1013.25);
   s.enu = frame_.to_enu({s.position.lat_deg, s.position.lon_deg, 0.0});
-  s.enu.z = s.position.altitude_ft_msl * kFtToM;
+  s.enu.z = s.position.altitude_ft_msl * units::kFeetToMetres;
 
   // Ground track and speed from the positions when the log lacks them.
   const glm::dvec3 pa = frame_.to_enu({a.lat_deg, a.lon_deg, 0.0});
   const glm::dvec3 pb = frame_.to_enu({b.lat_deg, b.lon_deg, 0.0});
   const double dt = std::max(1e-3, b.t_s - a.t_s);
-  const double path_track = wrap_360(std::atan2(pb.x - pa.x, pb.y - pa.y) / kDeg);
+  const double path_track = wrap_360(std::atan2(pb.x - pa.x, pb.y - pa.y) / units::kDeg);
   const double path_speed_kt = std::hypot(pb.x - pa.x, pb.y - pa.y) / dt / kKtToMps;
   s.ground_speed_kt = lerp(a.ground_speed_kt, b.ground_speed_kt, t).value_or(path_speed_kt);
   s.track_deg = a.track_deg && b.track_deg ? angle_lerp(*a.track_deg, *b.track_deg, t) : path_track;
@@ -253,7 +251,7 @@ AircraftState TrackPlayer::at(double t_s) const {
   const double alt_b = b.msl_altitude_ft ? *b.msl_altitude_ft : b.geo_altitude_ft.value_or(b.baro_altitude_ft.value_or(0.0));
   s.vs_fpm = lerp(a.vertical_rate_fpm, b.vertical_rate_fpm, t).value_or((alt_b - alt_a) / dt * 60.0);
   const double gs_mps = std::max(1.0, s.ground_speed_kt * kKtToMps);
-  s.fpa_deg = std::atan2(s.vs_fpm * kFtToM / 60.0, gs_mps) / kDeg;
+  s.fpa_deg = std::atan2(s.vs_fpm * units::kFeetToMetres / 60.0, gs_mps) / units::kDeg;
   s.ias_kt = lerp(a.ias_kt, b.ias_kt, t).value_or(s.ground_speed_kt);
   s.tas_kt = s.ias_kt * (1.0 + 0.02 * s.position.altitude_ft_msl / 1000.0);
 
@@ -270,18 +268,18 @@ AircraftState TrackPlayer::at(double t_s) const {
       const std::size_t j = std::min(i + 1, v.size() - 1), k = j == i ? i - 1 : i;
       const glm::dvec3 p0 = frame_.to_enu({v[k].lat_deg, v[k].lon_deg, 0.0});
       const glm::dvec3 p1 = frame_.to_enu({v[j].lat_deg, v[j].lon_deg, 0.0});
-      return wrap_360(std::atan2(p1.x - p0.x, p1.y - p0.y) / kDeg);
+      return wrap_360(std::atan2(p1.x - p0.x, p1.y - p0.y) / units::kDeg);
     };
     const double turn = std::fmod(track_of(hi) - track_of(lo) + 540.0, 360.0) - 180.0;
-    const double rate = turn * kDeg / std::max(1e-3, v[hi].t_s - v[lo].t_s);
-    s.roll_deg = std::clamp(std::atan(gs_mps * rate / kG) / kDeg, -45.0, 45.0);
+    const double rate = turn * units::kDeg / std::max(1e-3, v[hi].t_s - v[lo].t_s);
+    s.roll_deg = std::clamp(std::atan(gs_mps * rate / kG) / units::kDeg, -45.0, 45.0);
     const double ias = std::max(50.0, s.ias_kt);
     s.aoa_deg = 4.0 * (130.0 / ias) * (130.0 / ias);
     s.pitch_deg = s.fpa_deg + s.aoa_deg;
     s.heading_deg = s.track_deg;
   }
   if (terrain_) {
-    if (const auto h = terrain_(s.position.lat_deg, s.position.lon_deg)) s.radio_height_ft = s.position.altitude_ft_msl - *h / kFtToM;
+    if (const auto h = terrain_(s.position.lat_deg, s.position.lon_deg)) s.radio_height_ft = s.position.altitude_ft_msl - *h / units::kFeetToMetres;
   }
   return s;
 }

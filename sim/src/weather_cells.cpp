@@ -1,5 +1,6 @@
 // weather_cells.cpp — moving, growing cells -> weather products (svs/sim/weather_cells.h).
 #include "svs/sim/weather_cells.h"
+#include "svs/core/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +8,6 @@
 
 namespace svs::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kMPerNm = 1852.0;
 constexpr double kKtToMps = 0.514444;
 constexpr double kMPerDegLat = 111132.954;
 constexpr double kMinDbz = 5.0;
@@ -23,10 +21,10 @@ WeatherModel::WeatherModel(const Scenario& scenario, WeatherGridSpec grid)
 
 WeatherModel::Centre WeatherModel::centre(std::size_t i, double t_s) const {
   const WeatherCellSpec& c = cells_[i];
-  const double to = (c.motion_from_deg + 180.0) * kDeg;
+  const double to = (c.motion_from_deg + 180.0) * units::kDeg;
   const double d = c.motion_kt * kKtToMps * t_s;
   return {c.lat_deg + d * std::cos(to) / kMPerDegLat,
-          c.lon_deg + d * std::sin(to) / (kMPerDegLat * std::cos(c.lat_deg * kDeg))};
+          c.lon_deg + d * std::sin(to) / (kMPerDegLat * std::cos(c.lat_deg * units::kDeg))};
 }
 
 double WeatherModel::peak_dbz(std::size_t i, double t_s) const {
@@ -40,8 +38,8 @@ double WeatherModel::reflectivity_dbz(double lat_deg, double lon_deg, double alt
     if (altitude_ft < c.base_ft || altitude_ft > c.top_ft) continue;
     const Centre m = centre(i, t_s);
     const double dn = (lat_deg - m.lat_deg) * kMPerDegLat;
-    const double de = (lon_deg - m.lon_deg) * kMPerDegLat * std::cos(m.lat_deg * kDeg);
-    const double r = std::hypot(dn, de) / (c.radius_nm * kMPerNm);
+    const double de = (lon_deg - m.lon_deg) * kMPerDegLat * std::cos(m.lat_deg * units::kDeg);
+    const double r = std::hypot(dn, de) / (c.radius_nm * units::kMetresPerNm);
     if (r >= 1.0) continue;
     // Peak at the core, falling off with r^2 to 5 dBZ at the radius; weaker near the top.
     const double vertical = 1.0 - 0.3 * std::clamp((altitude_ft - c.base_ft) / (c.top_ft - c.base_ft), 0.0, 1.0);
@@ -54,7 +52,7 @@ double WeatherModel::reflectivity_dbz(double lat_deg, double lon_deg, double alt
 datalink::WeatherGrid WeatherModel::grid(double t_s, std::uint16_t sequence) const {
   datalink::WeatherGrid g;
   g.sequence = sequence;
-  const double cos_lat = std::cos(runway_.lat_deg * kDeg);
+  const double cos_lat = std::cos(runway_.lat_deg * units::kDeg);
   g.cell_lat_deg = spec_.cell_km * 1000.0 / kMPerDegLat;
   g.cell_lon_deg = spec_.cell_km * 1000.0 / (kMPerDegLat * cos_lat);
   const int n = static_cast<int>(std::ceil(2.0 * spec_.half_extent_km / spec_.cell_km));
@@ -96,7 +94,7 @@ datalink::HazardSet WeatherModel::hazards(double t_s, std::uint16_t sequence) co
     const double peak = peak_dbz(i, t_s);
     if (peak < kHazardDbz) continue;
     // The 40 dBZ contour of the r^2 profile.
-    const double r_m = c.radius_nm * kMPerNm * std::sqrt(1.0 - (kHazardDbz - kMinDbz) / (peak - kMinDbz));
+    const double r_m = c.radius_nm * units::kMetresPerNm * std::sqrt(1.0 - (kHazardDbz - kMinDbz) / (peak - kMinDbz));
     const Centre m = centre(i, t_s);
     datalink::HazardCell h;
     h.id = static_cast<std::uint32_t>(i + 1);
@@ -109,7 +107,7 @@ datalink::HazardSet WeatherModel::hazards(double t_s, std::uint16_t sequence) co
     for (int k = 0; k < kPolygonVertices; ++k) {
       const double a = 2.0 * std::numbers::pi * k / kPolygonVertices;
       h.polygon.push_back({m.lat_deg + r_m * std::cos(a) / kMPerDegLat,
-                           m.lon_deg + r_m * std::sin(a) / (kMPerDegLat * std::cos(m.lat_deg * kDeg))});
+                           m.lon_deg + r_m * std::sin(a) / (kMPerDegLat * std::cos(m.lat_deg * units::kDeg))});
     }
     set.cells.push_back(std::move(h));
   }

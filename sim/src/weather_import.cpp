@@ -1,4 +1,5 @@
 #include "svs/sim/weather_import.h"
+#include "svs/core/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -157,7 +158,7 @@ Result<datalink::WeatherGrid> radar_to_grid(const Level3Product& product, const 
         }
       }
       if (best <= kNoEchoDbz) continue;
-      const double beam_ft = radar_ft + beam_height_m(best_range, product.elevation_deg) / 0.3048;
+      const double beam_ft = radar_ft + beam_height_m(best_range, product.elevation_deg) / units::kFeetToMetres;
       for (std::size_t k = 0; k < nz; ++k) {
         if (k > 0 && g.layer_base_ft[k] > beam_ft) break;  // above the beam: unseen
         g.cells[(k * g.ny + row) * g.nx + col].reflectivity_dbz = best;
@@ -172,7 +173,7 @@ std::size_t add_grib_winds(datalink::WeatherGrid& g, const GribWinds& winds) {
   const std::size_t nz = g.layer_base_ft.size();
   for (std::size_t k = 0; k < nz; ++k) {
     const double top_ft = k + 1 < nz ? g.layer_base_ft[k + 1] : g.layer_base_ft[k] + 2000.0;
-    const double mid_m = 0.5 * (g.layer_base_ft[k] + top_ft) * 0.3048;
+    const double mid_m = 0.5 * (g.layer_base_ft[k] + top_ft) * units::kFeetToMetres;
     for (std::size_t row = 0; row < g.ny; ++row) {
       const double lat = g.south_lat_deg + (static_cast<double>(row) + 0.5) * g.cell_lat_deg;
       for (std::size_t col = 0; col < g.nx; ++col) {

@@ -1,12 +1,11 @@
 #include "svs/symbology/attitude.h"
+#include "svs/core/units.h"
 
 #include <cmath>
 #include <numbers>
 
 namespace svs::symbology {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::array<float, 4> kWhite{1.0f, 1.0f, 1.0f, 0.95f};
 constexpr std::array<float, 4> kAircraftYellow{1.0f, 0.85f, 0.1f, 1.0f};
 constexpr std::array<float, 4> kFailureRed{1.0f, 0.15f, 0.1f, 1.0f};
@@ -15,12 +14,12 @@ constexpr double kLadderLimitDeg = 30.0;  // lines beyond ±30° of the current 
 }  // namespace
 
 Point ladder_point(const AttitudeView& view, double elevation_deg, double along_px) {
-  const double phi = view.roll_deg * kDeg;
+  const double phi = view.roll_deg * units::kDeg;
   // Horizon direction on screen (right wing down tilts the horizon's right end up),
   // and the downward normal.
   const double dx = std::cos(phi), dy = -std::sin(phi);
   const double nx = std::sin(phi), ny = std::cos(phi);
-  const double off = view.pixels_per_radian * std::tan((view.pitch_deg - elevation_deg) * kDeg);
+  const double off = view.pixels_per_radian * std::tan((view.pitch_deg - elevation_deg) * units::kDeg);
   const double cx = view.width_px / 2.0, cy = view.height_px / 2.0;
   return {static_cast<float>(cx + off * nx + along_px * dx),
           static_cast<float>(cy + off * ny + along_px * dy)};
@@ -58,7 +57,7 @@ Overlay make_attitude_overlay(const AttitudeView& view) {
       const Point inner = ladder_point(view, a, side * gap);
       const Point outer = ladder_point(view, a, side * (gap + half));
       ladder.segments.push_back({inner, outer});
-      const double phi = view.roll_deg * kDeg;
+      const double phi = view.roll_deg * units::kDeg;
       const Point tick_end{static_cast<float>(outer.x + tick * std::sin(phi)),
                            static_cast<float>(outer.y + tick * std::cos(phi))};
       ladder.segments.push_back({outer, tick_end});

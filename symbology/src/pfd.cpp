@@ -1,5 +1,7 @@
 #include "svs/symbology/pfd.h"
+#include "svs/core/units.h"
 
+#include <cassert>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,8 +9,6 @@
 
 namespace svs::symbology {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Colours by the usual PFD convention (ARINC 661 / AC 25-11B habits).
 constexpr Rgba kWhite{1.0f, 1.0f, 1.0f, 1.0f};
@@ -111,10 +111,10 @@ class Canvas {
 // in the rolled screen frame (the attitude module's ladder_point, generalised).
 Point conformal(const PfdView& v, const PfdLayout& l, double pitch_deg, double roll_deg, double elev_deg,
                 double along_px) {
-  const double phi = roll_deg * kDeg;
+  const double phi = roll_deg * units::kDeg;
   const double dx = std::cos(phi), dy = -std::sin(phi);
   const double nx = std::sin(phi), ny = std::cos(phi);
-  const double off = v.pixels_per_radian * std::tan((pitch_deg - elev_deg) * kDeg);
+  const double off = v.pixels_per_radian * std::tan((pitch_deg - elev_deg) * units::kDeg);
   return {static_cast<float>(l.centre.x + off * nx + along_px * dx),
           static_cast<float>(l.centre.y + off * ny + along_px * dy)};
 }
@@ -129,11 +129,11 @@ void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayo
 
   // Horizon heading marks: conformal azimuths every 10°, labelled every 30°.
   if (s.heading_deg.good() && show(s, Decluttered::kHorizonHeadingMarks)) {
-    const double phi = roll * kDeg;
+    const double phi = roll * units::kDeg;
     for (int mark = 0; mark < 360; mark += 10) {
       const double rel = wrap180(mark - s.heading_deg.value);
       if (std::abs(rel) > 50.0) continue;
-      const double along = v.pixels_per_radian * std::tan(rel * kDeg);
+      const double along = v.pixels_per_radian * std::tan(rel * units::kDeg);
       if (std::abs(along) > half_width - 10.0 * u) continue;
       const Point base = conformal(v, l, pitch, roll, 0.0, along);
       const float len = (mark % 30 == 0 ? 10.0f : 6.0f) * u;
@@ -146,10 +146,10 @@ void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayo
   }
 
   // Pitch ladder every 5°, labelled every 10°, inside the attitude area.
-  const double phi = roll * kDeg;
+  const double phi = roll * units::kDeg;
   for (int a = -90; a <= 90 && show(s, Decluttered::kPitchLadder); a += 5) {
     if (a == 0 || (a % 10 != 0 && !show(s, Decluttered::kMinorLadder))) continue;
-    const double off = v.pixels_per_radian * std::tan((pitch - a) * kDeg);
+    const double off = v.pixels_per_radian * std::tan((pitch - a) * units::kDeg);
     if (std::abs(pitch - a) >= 80.0 || std::abs(off) > 200.0 * u) continue;
     const double half = (a % 10 == 0 ? 60.0 : 30.0) * u;
     const double gap = 30.0 * u;
@@ -177,7 +177,7 @@ void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayo
   if (!show(s, Decluttered::kRollScale)) return;
   const float radius = 200.0f * u;
   for (int t : {-60, -45, -30, -20, -10, 10, 20, 30, 45, 60}) {
-    const double a = t * kDeg;
+    const double a = t * units::kDeg;
     const float len = (std::abs(t) == 30 || std::abs(t) == 60 ? 16.0f : 9.0f) * u;
     const Point p0{l.centre.x + radius * static_cast<float>(std::sin(a)), l.centre.y - radius * static_cast<float>(std::cos(a))};
     const Point p1{l.centre.x + (radius + len) * static_cast<float>(std::sin(a)), l.centre.y - (radius + len) * static_cast<float>(std::cos(a))};
@@ -363,7 +363,7 @@ void draw_heading(Canvas& c, const PfdState& s, const PfdLayout& l) {
 // Two magenta bars either side of the FPM's column at the selected flight-path
 // angle: flying the FPM between them holds that angle.
 void draw_fpa_reference(Canvas& c, Point p, double roll_deg, float u) {
-  const float dx = static_cast<float>(std::cos(roll_deg * kDeg)), dy = static_cast<float>(-std::sin(roll_deg * kDeg));
+  const float dx = static_cast<float>(std::cos(roll_deg * units::kDeg)), dy = static_cast<float>(-std::sin(roll_deg * units::kDeg));
   for (float side : {-1.0f, 1.0f}) {
     const float a = side * 34.0f * u, b = side * 58.0f * u;
     c.line(kMagenta, 3.0f * u, {p.x + a * dx, p.y + a * dy}, {p.x + b * dx, p.y + b * dy});
@@ -483,7 +483,7 @@ std::optional<Point> flight_path_marker(const PfdState& s, const PfdView& view) 
   }
   const PfdLayout l = pfd_layout(view);
   const double drift = wrap180(s.track_deg.value - s.heading_deg.value);
-  const double along = view.pixels_per_radian * std::tan(std::clamp(drift, -30.0, 30.0) * kDeg);
+  const double along = view.pixels_per_radian * std::tan(std::clamp(drift, -30.0, 30.0) * units::kDeg);
   const Point p = conformal(view, l, s.pitch_deg.value, s.roll_deg.value, s.fpa_deg.value, along);
   // Off the attitude area it would mislead; it is not drawn there.
   if (!l.attitude.contains(p)) return std::nullopt;
@@ -531,7 +531,7 @@ std::vector<Chevron> pitch_chevrons(const PfdState& s, const PfdView& view) {
   const double sign = pitch > 0.0 ? 1.0 : -1.0;  // nose high: chevrons in the sky, pointing down to the horizon
   for (int a = 40; a <= 80; a += 10) {
     const double elev = sign * a;
-    const double off = view.pixels_per_radian * std::tan((pitch - elev) * kDeg);
+    const double off = view.pixels_per_radian * std::tan((pitch - elev) * units::kDeg);
     if (std::abs(pitch - elev) >= 80.0 || std::abs(off) > 200.0 * u) continue;
     // Half-way between ladder lines, so labels stay readable: apex 3.5° towards
     // the horizon, arm ends 3.5° away from it.
@@ -546,6 +546,7 @@ std::vector<Chevron> pitch_chevrons(const PfdState& s, const PfdView& view) {
 }
 
 Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& font) {
+  assert(view.width_px > 0 && view.height_px > 0 && view.pixels_per_radian > 0.0);
   const PfdLayout l = pfd_layout(view);
   const float u = l.unit;
   Canvas c(font, u);

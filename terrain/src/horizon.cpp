@@ -1,4 +1,5 @@
 #include "svs/terrain/horizon.h"
+#include "svs/core/units.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,6 @@
 namespace svs::terrain {
 namespace {
 constexpr double kMetresPerDegLat = 111320.0;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Bilinear height without range checks beyond clamping (callers stay inside).
 double height_at(const DemGrid& dem, double lat_deg, double lon_deg) {
@@ -28,11 +28,11 @@ HorizonSines horizon_at(const DemGrid& dem, double lat_deg, double lon_deg, doub
                         const HorizonOptions& options) {
   HorizonSines sines{};
   if (dem.width < 2 || dem.height < 2) return sines;
-  const double m_per_deg_lon = kMetresPerDegLat * std::cos(lat_deg * kDeg);
+  const double m_per_deg_lon = kMetresPerDegLat * std::cos(lat_deg * units::kDeg);
   const double spacing_m = dem.lat_step_deg() * kMetresPerDegLat;
   const double first = options.first_step_m > 0.0 ? options.first_step_m : spacing_m;
   for (int a = 0; a < kHorizonAzimuths; ++a) {
-    const double az = a * (360.0 / kHorizonAzimuths) * kDeg;
+    const double az = a * (360.0 / kHorizonAzimuths) * units::kDeg;
     const double de = std::sin(az), dn = std::cos(az);
     double best_tan = 0.0;
     // Steps never shorter than one DEM spacing, growing geometrically farther out.

@@ -22,9 +22,9 @@ target_link_libraries(bench_lod_flight PRIVATE svs::display svs::terrain PkgConf
 # Geo-spatial layers (issue 7): cost of each layer gallery entry at 1024x768.
 add_executable(bench_layers bench_layers.cpp)
 target_compile_definitions(bench_layers PRIVATE SVS_SHARED_DATA_DIR="${SVS_SHARED_DATA_DIR}")
-target_link_libraries(bench_layers PRIVATE svs::display svs::terrain svs_warnings)
+target_link_libraries(bench_layers PRIVATE svs::display svs::app svs::terrain svs_warnings)
 
 # Weather layers (issue 7): cost of each layer at 1024x768 and the wind arrows that fit 30 Hz.
 add_executable(bench_weather bench_weather.cpp)
 target_compile_definitions(bench_weather PRIVATE SVS_SHARED_DATA_DIR="${SVS_SHARED_DATA_DIR}")
-target_link_libraries(bench_weather PRIVATE svs::display svs::sim_weather svs::symbology svs_warnings)
+target_link_libraries(bench_weather PRIVATE svs::display svs::app svs::sim_weather svs::symbology svs_warnings)

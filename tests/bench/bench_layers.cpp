@@ -17,7 +17,7 @@
 #include "svs/core/clock.h"
 #include "svs/display/camera.h"
 #include "svs/display/frame_clock.h"
-#include "svs/display/gallery.h"
+#include "svs/app/gallery.h"
 #include "svs/display/platform.h"
 #include "svs/display/renderer.h"
 #include "svs/terrain/dem_readers.h"
@@ -87,10 +87,10 @@ int main(int argc, char** argv) {
               (*platform)->gl_description().c_str());
   std::printf("%-30s %9s %8s %16s %16s %16s\n", "entry", "triangles", "points", "layers ms", "frame ms (off)",
               "frame ms (on)");
-  const display::GalleryTerrain none = static_cast<display::GalleryTerrain>(-1);
-  display::GalleryTerrain current = none;
-  for (const auto& e : display::layer_gallery_entries(display::RenderSettings{})) {
-    const Scene& scene = e.terrain == display::GalleryTerrain::kKauai ? *kauai : *valley;
+  const app::GalleryTerrain none = static_cast<app::GalleryTerrain>(-1);
+  app::GalleryTerrain current = none;
+  for (const auto& e : app::layer_gallery_entries(display::RenderSettings{})) {
+    const Scene& scene = e.terrain == app::GalleryTerrain::kKauai ? *kauai : *valley;
     if (current != e.terrain) {
       if (!r.set_terrain(scene.mesh, *scene.frame, &scene.dem)) return 1;
       current = e.terrain;
@@ -102,13 +102,13 @@ int main(int argc, char** argv) {
                    std::size_t& triangles) {
       display::RenderSettings s = e.entry.settings;
       s.profile_passes = profile;
-      r.set_settings(s);
       r.set_trajectory(layers ? e.trajectory : display::Trajectory{});
       r.set_runways(layers ? e.runways : std::vector<terrain::Runway>{}, e.landing);
-      r.set_traffic(layers ? e.traffic : std::vector<display::TrafficTarget>{});
+      const display::FrameView view{.camera = &camera, .settings = s,
+                                    .traffic = layers ? e.traffic : std::vector<display::TrafficTarget>{}};
       for (int i = 0; i < frames + 2; ++i) {
         const TimePoint t0 = Clock::now();
-        auto stats = r.render(camera, nullptr);
+        auto stats = r.render(view);
         r.finish();
         if (!stats) return false;
         if (i < 2) continue;  // warm-up: shader variants, first upload

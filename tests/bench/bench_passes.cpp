@@ -85,9 +85,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> order;
   settings.profile_passes = true;
   settings.fuse_passes = false;  // the table shows each pass on its own
-  (*renderer)->set_settings(settings);
   for (int i = 0; i < frames + 2; ++i) {
-    auto stats = (*renderer)->render(camera, &overlay);
+    auto stats = (*renderer)->render({.camera = &camera, .settings = settings, .overlay = &overlay});
     if (!stats) return 1;
     if (i < 2) continue;  // warm-up
     for (const auto& [name, ms] : stats->pass_ms) {
@@ -118,10 +117,9 @@ int main(int argc, char** argv) {
   }
   for (int i = 0; i < frames + 2; ++i) {
     for (Variant& v : variants) {
-      (*renderer)->set_settings(v.settings);
       const TimePoint t0 = Clock::now();
       const double c0 = process_cpu_ms();
-      auto stats = (*renderer)->render(camera, &overlay);
+      auto stats = (*renderer)->render({.camera = &camera, .settings = v.settings, .overlay = &overlay});
       if (!stats) return 1;
       (*renderer)->finish();
       if (i == 0) v.first_ms = seconds_between(t0, Clock::now()) * 1000.0;

@@ -75,10 +75,10 @@ void BM_TerrainFrame(benchmark::State& state) {
   view.pitch_deg = w.pose.pitch_deg;
   view.pixels_per_radian = camera.pixels_per_radian();
   const auto overlay = svs::symbology::make_attitude_overlay(view);
-  (void)w.renderer->render(camera, &overlay);  // warm-up
+  (void)w.renderer->render({.camera = &camera, .overlay = &overlay});  // warm-up
   w.renderer->finish();
   for (auto _ : state) {
-    auto stats = w.renderer->render(camera, &overlay);
+    auto stats = w.renderer->render({.camera = &camera, .overlay = &overlay});
     w.renderer->finish();
     benchmark::DoNotOptimize(stats);
   }

@@ -47,13 +47,16 @@ struct Timing {
   std::size_t glyphs = 0, cells = 0;
 };
 
+// The weather each measured frame shows (FrameView's).
+std::shared_ptr<const datalink::WeatherGrid> g_grid;
+std::shared_ptr<const datalink::HazardSet> g_hazards;
+
 Timing measure(display::Renderer& r, const display::Camera& camera, display::RenderSettings s, int frames) {
   Timing t;
   std::map<std::string, std::vector<double>> per;
   s.profile_passes = true;
-  r.set_settings(s);
   for (int i = 0; i < frames + 2; ++i) {
-    auto stats = r.render(camera, nullptr);
+    auto stats = r.render({.camera = &camera, .settings = s, .weather_grid = g_grid, .hazards = g_hazards});
     if (!stats) {
       std::fprintf(stderr, "%s\n", stats.error().message.c_str());
       std::exit(1);
@@ -65,11 +68,10 @@ Timing measure(display::Renderer& r, const display::Camera& camera, display::Ren
   }
   for (auto& [name, v] : per) t.pass_p50[name] = display::percentile(v, 50.0);
   s.profile_passes = false;
-  r.set_settings(s);
   std::vector<double> total;
   for (int i = 0; i < frames + 2; ++i) {
     const TimePoint t0 = Clock::now();
-    (void)r.render(camera, nullptr);
+    (void)r.render({.camera = &camera, .settings = s, .weather_grid = g_grid, .hazards = g_hazards});
     r.finish();
     if (i >= 2) total.push_back(seconds_between(t0, Clock::now()) * 1000.0);
   }
@@ -143,9 +145,11 @@ int main(int argc, char** argv) {
   base.weather.cells = false;
   base.weather.wind_glyphs = false;
   base.weather.legend = false;
-  r.set_weather(nullptr, nullptr);
+  g_grid = nullptr;
+  g_hazards = nullptr;
   const Timing none = measure(r, camera, base, frames);
-  r.set_weather(weather->grid, weather->hazards);
+  g_grid = weather->grid;
+  g_hazards = weather->hazards;
   struct Step {
     const char* name;
     void (*apply)(display::WeatherSettings&);

@@ -1,25 +1,25 @@
 # Pure logic: no GL context needed.
-svs_add_test(test_display SOURCES test_config.cpp test_frame_clock.cpp test_camera.cpp test_shader_source.cpp test_atmosphere.cpp
-  test_display_health.cpp test_interactive.cpp test_degrade.cpp
+svs_add_test(test_display SOURCES test_frame_clock.cpp test_camera.cpp test_shader_source.cpp test_atmosphere.cpp
+  test_display_health.cpp test_degrade.cpp
   LIBS svs::display svs::shaders LABELS display)
 
 # Real GL through headless EGL (Mesa llvmpipe) and an X11 window (Xvfb).
 svs_add_test(test_display_gl SOURCES test_gl_shaders.cpp test_golden_kauai.cpp test_x11_window.cpp
 test_rendering_methods.cpp test_lod_renderer.cpp test_pfd_render.cpp test_fused_source.cpp
-  LIBS svs::display svs::shaders svs::terrain svs::symbology svs_openimageio PkgConfig::X11 PkgConfig::GLES LABELS "display;gl")
+  LIBS svs::display svs::app svs::shaders svs::terrain svs::symbology svs_openimageio PkgConfig::X11 PkgConfig::GLES LABELS "display;gl")
 target_include_directories(test_display_gl PRIVATE ${CMAKE_SOURCE_DIR}/display/src)
 
 # Geo-spatial layers (trajectory, runways, traffic): geometry and symbol rules, then GL.
 svs_add_test(test_trajectory SOURCES test_trajectory.cpp
-  LIBS svs::display svs::terrain svs::symbology svs_app LABELS display)
+  LIBS svs::display svs::terrain svs::symbology svs::app LABELS display)
 target_include_directories(test_trajectory PRIVATE ${CMAKE_SOURCE_DIR}/display/src)
 svs_add_test(test_trajectory_gl SOURCES test_trajectory_gl.cpp
-  LIBS svs::display svs::terrain svs::symbology svs_openimageio PkgConfig::GLES LABELS "display;gl")
+  LIBS svs::display svs::app svs::terrain svs::symbology svs_openimageio PkgConfig::GLES LABELS "display;gl")
 target_include_directories(test_trajectory_gl PRIVATE ${CMAKE_SOURCE_DIR}/display/src)
 
 # Weather layers on Kauai with the real NEXRAD + GFS data (svs::sim_weather converts them).
 svs_add_test(test_display_weather SOURCES test_weather_render.cpp
-  LIBS svs::display svs::sim_weather svs::datalink svs_openimageio LABELS "display;gl")
+  LIBS svs::display svs::app svs::sim_weather svs::datalink svs_openimageio LABELS "display;gl")
 
 # The interactive window end to end: svs run --window under Xvfb, keys from xdotool.
 svs_add_test(test_interactive_window SOURCES test_interactive_window.cpp

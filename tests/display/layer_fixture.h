@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "render_fixture.h"
-#include "svs/display/gallery.h"
+#include "svs/app/gallery.h"
 #include "svs/display/platform.h"
 #include "svs/terrain/procedural.h"
 
@@ -54,17 +54,17 @@ class LayerScenes {
   }
 
   display::Renderer& renderer() { return *renderer_; }
-  const terrain::LocalFrame& frame(display::GalleryTerrain t) const {
-    return t == display::GalleryTerrain::kKauai ? *kauai_.frame : *valley_.frame;
+  const terrain::LocalFrame& frame(app::GalleryTerrain t) const {
+    return t == app::GalleryTerrain::kKauai ? *kauai_.frame : *valley_.frame;
   }
 
-  const terrain::DemGrid& dem(display::GalleryTerrain t) const {
-    return t == display::GalleryTerrain::kKauai ? kauai_.dem : valley_.dem;
+  const terrain::DemGrid& dem(app::GalleryTerrain t) const {
+    return t == app::GalleryTerrain::kKauai ? kauai_.dem : valley_.dem;
   }
 
-  void use_terrain(display::GalleryTerrain t) {
+  void use_terrain(app::GalleryTerrain t) {
     if (current_ == t) return;
-    if (t == display::GalleryTerrain::kKauai) {
+    if (t == app::GalleryTerrain::kKauai) {
       (void)renderer_->set_terrain(kauai_.mesh, *kauai_.frame, &kauai_.dem);
     } else {
       (void)renderer_->set_terrain(valley_.mesh, *valley_.frame, &valley_.dem);
@@ -72,7 +72,7 @@ class LayerScenes {
     current_ = t;
   }
 
-  display::Camera camera(const display::LayerGalleryEntry& e) const {
+  display::Camera camera(const app::LayerGalleryEntry& e) const {
     display::Camera c(frame(e.terrain), nullptr);
     c.set_viewport(renderer_->width_px(), renderer_->height_px());
     c.set_pose(e.entry.pose);
@@ -80,16 +80,15 @@ class LayerScenes {
   }
 
   // Sets (or clears) the entry's layers and renders its view without symbology.
-  Result<display::Image> render(const display::LayerGalleryEntry& e, bool layers = true, bool draw_terrain = true,
+  Result<display::Image> render(const app::LayerGalleryEntry& e, bool layers = true, bool draw_terrain = true,
                                 display::RenderStats* stats_out = nullptr) {
     use_terrain(e.terrain);
     display::Renderer& r = *renderer_;
-    r.set_settings(e.entry.settings);
     r.set_trajectory(layers ? e.trajectory : display::Trajectory{});
     r.set_runways(layers ? e.runways : std::vector<terrain::Runway>{}, e.landing);
-    r.set_traffic(layers ? e.traffic : std::vector<display::TrafficTarget>{});
     const display::Camera c = camera(e);
-    auto stats = r.render(c, nullptr, draw_terrain);
+    auto stats = r.render({.camera = &c, .settings = e.entry.settings, .draw_terrain = draw_terrain,
+                           .traffic = layers ? e.traffic : std::vector<display::TrafficTarget>{}});
     if (!stats) return stats.error();
     if (stats_out != nullptr) *stats_out = *stats;
     r.finish();
@@ -102,11 +101,11 @@ class LayerScenes {
   std::unique_ptr<display::Renderer> renderer_;
   KauaiScene kauai_;
   ValleyScene valley_;
-  std::optional<display::GalleryTerrain> current_;
+  std::optional<app::GalleryTerrain> current_;
 };
 
-inline display::LayerGalleryEntry layer_entry(const std::string& name) {
-  for (auto& e : display::layer_gallery_entries(display::RenderSettings{})) {
+inline app::LayerGalleryEntry layer_entry(const std::string& name) {
+  for (auto& e : app::layer_gallery_entries(display::RenderSettings{})) {
     if (e.entry.name == name) return e;
   }
   return {};

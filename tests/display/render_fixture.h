@@ -58,7 +58,7 @@ inline Result<display::Image> render_kauai(display::Renderer& renderer, const Ka
   view.width_px = renderer.width_px();
   view.height_px = renderer.height_px();
   const symbology::Overlay overlay = symbology::make_attitude_overlay(view);
-  auto stats = renderer.render(camera, &overlay);
+  auto stats = renderer.render({.camera = &camera, .overlay = &overlay});
   if (!stats) return stats.error();
   renderer.finish();
   return renderer.read_frame();

@@ -87,7 +87,7 @@ TEST_F(GoldenKauai, RemovesTerrainButKeepsSymbologyWithoutValidPose) {
   display::Camera camera(*scene->frame, nullptr);
   camera.set_viewport(512, 384);
   camera.set_pose(kauai_pose());
-  auto stats = renderer_->render(camera, nullptr, /*draw_terrain=*/false);
+  auto stats = renderer_->render({.camera = &camera, .draw_terrain = false});
   ASSERT_TRUE(stats.ok());
   EXPECT_EQ(stats->triangles, 0u);
   auto image = renderer_->read_frame();

@@ -23,10 +23,10 @@ Result<Image> render_with(Renderer& renderer, const KauaiScene& scene, RenderSta
   Camera camera(*scene.frame, nullptr);
   camera.set_viewport(kW, kH);
   camera.set_pose(kauai_pose());
-  auto stats = renderer.render(camera, nullptr);
+  auto stats = renderer.render({.camera = &camera});
   for (int round = 0; stats && stats->chunks_missing > 0 && round < 32; ++round) {
     renderer.wait_for_paging();
-    stats = renderer.render(camera, nullptr);
+    stats = renderer.render({.camera = &camera});
   }
   if (!stats) return stats.error();
   if (stats_out != nullptr) *stats_out = *stats;

@@ -109,7 +109,7 @@ class PfdRender : public ::testing::Test {
     const PfdView view{kWidth, kHeight, camera.pixels_per_radian()};
     const Overlay overlay = make_pfd_overlay(s, view, *font_);
     const bool terrain = s.pitch_deg.good() && s.roll_deg.good() && s.position == Validity::kValid;
-    auto stats = renderer_->render(camera, &overlay, terrain);
+    auto stats = renderer_->render({.camera = &camera, .overlay = &overlay, .draw_terrain = terrain});
     EXPECT_TRUE(stats.ok()) << (stats.ok() ? "" : stats.error().message);
     renderer_->finish();
     auto image = renderer_->read_frame();

@@ -10,11 +10,12 @@
 
 #include "image_compare.h"
 #include "render_fixture.h"
-#include "svs/display/gallery.h"
+#include "svs/app/gallery.h"
 #include "svs/display/platform.h"
 
 using namespace svs;
 using namespace svs::display;
+using namespace svs::app;
 using namespace svs::test;
 
 namespace {
@@ -85,11 +86,10 @@ class RenderingMethods : public ::testing::Test {
   // Renders without symbology so only the terrain methods show.
   static Image render(const RenderSettings& settings, const AircraftPose& pose = kauai_pose()) {
     Renderer& r = *world_->renderer;
-    r.set_settings(settings);
     Camera camera(*world_->scene.frame, nullptr);
     camera.set_viewport(kW, kH);
     camera.set_pose(pose);
-    auto stats = r.render(camera, nullptr);
+    auto stats = r.render({.camera = &camera, .settings = settings});
     EXPECT_TRUE(stats.ok());
     r.finish();
     return *r.read_frame();

@@ -9,16 +9,17 @@
 
 #include <glm/geometric.hpp>
 
-#include "app/layers.h"
+#include "svs/app/layers.h"
 #include "layers/layer_geometry.h"
 #include "svs/core/clock.h"
 #include "svs/datalink/gdl90.h"
 #include "svs/datalink/ingest.h"
-#include "svs/display/gallery.h"
+#include "svs/app/gallery.h"
 #include "svs/terrain/grid_mesh.h"
 
 using namespace svs;
 using namespace svs::display;
+using namespace svs::app;
 
 namespace {
 

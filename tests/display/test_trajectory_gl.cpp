@@ -21,6 +21,7 @@
 
 using namespace svs;
 using namespace svs::display;
+using namespace svs::app;
 using namespace svs::test;
 
 namespace {

@@ -17,7 +17,7 @@
 #include "render_fixture.h"
 #include "svs/core/clock.h"
 #include "svs/datalink/state_store.h"
-#include "svs/display/gallery.h"
+#include "svs/app/gallery.h"
 #include "svs/display/platform.h"
 #include "svs/display/weather_scales.h"
 #include "svs/symbology/text.h"
@@ -25,6 +25,7 @@
 
 using namespace svs;
 using namespace svs::display;
+using namespace svs::app;
 using namespace svs::test;
 
 namespace {
@@ -39,6 +40,9 @@ struct World {
   KauaiScene scene;
   sim::WeatherProducts weather;
   std::optional<symbology::Font> font;
+  // What each frame shows (FrameView's weather).
+  std::shared_ptr<const datalink::WeatherGrid> frame_grid{};
+  std::shared_ptr<const datalink::HazardSet> frame_hazards{};
 };
 
 float channel(const Image& im, std::size_t i, int c) { return static_cast<float>(im.rgba[i * 4 + static_cast<std::size_t>(c)]) / 255.0f; }
@@ -131,15 +135,20 @@ class WeatherRender : public ::testing::Test {
     use_real_weather();
   }
 
-  static void use_real_weather() { world_->renderer->set_weather(world_->weather.grid, world_->weather.hazards); }
+  static void set_weather(std::shared_ptr<const datalink::WeatherGrid> grid, std::shared_ptr<const datalink::HazardSet> hazards) {
+    world_->frame_grid = std::move(grid);
+    world_->frame_hazards = std::move(hazards);
+  }
+  static void use_real_weather() {
+    set_weather(world_->weather.grid, world_->weather.hazards);
+  }
 
   static Image render(const RenderSettings& settings, const AircraftPose& pose = kauai_pose(), RenderStats* stats_out = nullptr) {
     Renderer& r = *world_->renderer;
-    r.set_settings(settings);
     Camera camera(*world_->scene.frame, nullptr);
     camera.set_viewport(kW, kH);
     camera.set_pose(pose);
-    auto stats = r.render(camera, nullptr);
+    auto stats = r.render({.camera = &camera, .settings = settings, .weather_grid = world_->frame_grid, .hazards = world_->frame_hazards});
     EXPECT_TRUE(stats.ok()) << (stats.ok() ? "" : stats.error().message);
     if (stats_out != nullptr && stats.ok()) *stats_out = *stats;
     r.finish();
@@ -186,7 +195,7 @@ TEST_F(WeatherRender, EveryWeatherEntryShowsSomethingOfItsOwn) {
 
 TEST_F(WeatherRender, NothingChangesWithoutWeatherData) {
   RenderSettings s;  // every weather layer at its default, the "weather" pass in the order
-  world_->renderer->set_weather(nullptr, nullptr);
+  set_weather(nullptr, nullptr);
   RenderStats stats;
   const Image without = render(s, kauai_pose(), &stats);
   EXPECT_EQ(stats.weather_glyphs, 0u);
@@ -214,7 +223,7 @@ TEST_F(WeatherRender, HazardColourLiesExactlyWhereTheDataExceedsTheThreshold) {
   steady.trend = datalink::HazardTrend::kSteady;
   steady.polygon = {{22.20, -159.40}, {22.20, -159.35}, {22.25, -159.35}};
   hazards->cells = {growing, steady};
-  world_->renderer->set_weather(grid, hazards);
+  set_weather(grid, hazards);
 
   struct Case {
     const char* name;
@@ -275,7 +284,7 @@ TEST_F(WeatherRender, IntrinsicShadedBlendKeepsTheTerrainsShading) {
   // A uniform 30 dBZ everywhere: only the shading varies across the terrain.
   auto grid = std::make_shared<datalink::WeatherGrid>(synthetic_grid());
   for (auto& c : grid->cells) c.reflectivity_dbz = 30.0f;
-  world_->renderer->set_weather(grid, nullptr);
+  set_weather(grid, nullptr);
   RenderSettings off = quiet_settings();
   const Image plain = render(off);
   const FloatImage layer = gbuffer(GBufferQuantity::kLayer);
@@ -335,10 +344,10 @@ TEST_F(WeatherRender, ArrowColourAndLengthFollowTheSpeed) {
   RenderSettings s = quiet_settings();
   s.weather.wind_glyphs = true;
   s.weather.glyph_min_ft = 6000.0;  // the 5000 ft layer (middle 6000 ft): arrows at eye height
-  world_->renderer->set_weather(nullptr, nullptr);
+  set_weather(nullptr, nullptr);
   const Image none = render(s);
   auto measure = [&](float u_mps, double& blue_minus_red) {
-    world_->renderer->set_weather(grid_at(u_mps), nullptr);
+    set_weather(grid_at(u_mps), nullptr);
     const Image im = render(s);
     std::size_t n = 0;
     blue_minus_red = 0.0;
@@ -442,7 +451,7 @@ TEST_F(WeatherRender, SnapshotWeatherDrawsLikeTheFile) {
   ASSERT_TRUE(snap.weather_grid && snap.hazards);
   const RenderSettings s = weather_gallery_entries(kauai_pose(), RenderSettings{})[0].settings;
   const Image direct = render(s);
-  world_->renderer->set_weather(snap.weather_grid, snap.hazards);
+  set_weather(snap.weather_grid, snap.hazards);
   const Image via_store = render(s);
   EXPECT_TRUE(compare_images(direct, via_store).matches);
   EXPECT_EQ(direct.rgba, via_store.rgba);

@@ -14,7 +14,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/replay.h"
+#include "svs/app/replay.h"
 #include "image_compare.h"
 #include "svs/sim/scenario.h"
 #include "svs/symbology/pfd.h"

@@ -23,10 +23,11 @@
 #include "svs/symbology/text.h"
 #include "svs/terrain/geodesy.h"
 #include "svs/terrain/grid_mesh.h"
+#include "svs/core/units.h"
 
 namespace svs::display::layers {
 
-inline constexpr double kMetresPerNm = 1852.0;
+using units::kMetresPerNm;
 
 // Triangles in world space (tube, boxes, runway surfaces); positions relative
 // to the mesh's double-precision origin.

@@ -9,7 +9,6 @@ class AerialPass final : public PostPass {
  public:
   static Result<std::unique_ptr<PostPass>> create();
   const char* name() const override { return "aerial"; }
-  bool enabled(const RenderSettings& settings) const override { return settings.aerial.enabled; }
 
  private:
   using PostPass::PostPass;

@@ -13,7 +13,6 @@ class DofPass final : public PostPass {
   void run(const FrameContext& frame, GLuint input_colour) override;
   const char* name() const override { return "dof"; }
   bool pointwise() const override { return false; }  // reads the colour around the pixel
-  bool enabled(const RenderSettings& settings) const override { return settings.dof.enabled; }
 
  private:
   DofPass(gl::Program apply, gl::Program blur) : PostPass(std::move(apply)), blur_(std::move(blur)) {}

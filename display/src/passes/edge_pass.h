@@ -10,7 +10,6 @@ class EdgePass final : public PostPass {
   static Result<std::unique_ptr<PostPass>> create();
   const char* name() const override { return "edges"; }
   Constants constants(const FrameContext& frame) const override;
-  bool enabled(const RenderSettings& settings) const override { return settings.edges.enabled; }
 
  private:
   using PostPass::PostPass;

@@ -9,7 +9,6 @@ class FogPass final : public PostPass {
  public:
   static Result<std::unique_ptr<PostPass>> create();
   const char* name() const override { return "fog"; }
-  bool enabled(const RenderSettings& settings) const override { return settings.fog.enabled; }
 
  private:
   using PostPass::PostPass;

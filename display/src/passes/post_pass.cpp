@@ -1,6 +1,10 @@
 #include "passes/post_pass.h"
 
+#include <cassert>
+
 #include <glm/gtc/type_ptr.hpp>
+
+#include "svs/display/pass_registry.h"
 
 namespace svs::display {
 
@@ -10,9 +14,10 @@ constexpr const char* kGBufferSamplers[kGBufferTargets] = {"u_albedo", "u_normal
 constexpr int kColourUnit = kGBufferTargets;  // 5
 }  // namespace
 
-const std::vector<std::string>& post_pass_names() {
-  static const std::vector<std::string> names{"shading", "weather", "edges", "grid", "aerial", "fog", "dof", "volumetric"};
-  return names;
+bool PostPass::enabled(const RenderSettings& settings) const {
+  const PassInfo* info = find_post_pass(name());
+  assert(info != nullptr && "every post pass has a line in the pass table");
+  return info != nullptr && pass_switched_on(*info, settings);
 }
 
 void bind_frame_inputs(GLuint program, const FrameContext& frame, GLuint input_colour) {

@@ -45,7 +45,9 @@ class PostPass {
  public:
   virtual ~PostPass() = default;
   virtual const char* name() const = 0;
-  virtual bool enabled(const RenderSettings& settings) const = 0;
+  // On in these settings: by default the pass's switch in the pass table
+  // (svs/display/pass_registry.h); a pass whose activity depends on more says so.
+  virtual bool enabled(const RenderSettings& settings) const;
   // Whether the pass reads the previous colour at its own pixel only (and the
   // G-buffer anywhere): such passes can run fused into one shader (FusedPass).
   virtual bool pointwise() const { return true; }

@@ -6,6 +6,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "svs/core/units.h"
+
 namespace svs::display {
 
 Result<TerrainPass> TerrainPass::create() {
@@ -61,8 +63,8 @@ std::size_t TerrainPass::draw(const Camera& camera, const RenderSettings& settin
   glUniform3fv(loc("u_origin_minus_eye"), 1, glm::value_ptr(origin_minus_eye));
   glUniform1i(loc("u_scheme"), static_cast<int>(c.scheme));
   glUniform1f(loc("u_aircraft_height_m"), static_cast<float>(aircraft_height_m));
-  glUniform1f(loc("u_red_below_m"), static_cast<float>(c.red_below_ft * 0.3048));
-  glUniform1f(loc("u_yellow_below_m"), static_cast<float>(c.yellow_below_ft * 0.3048));
+  glUniform1f(loc("u_red_below_m"), static_cast<float>(c.red_below_ft * units::kFeetToMetres));
+  glUniform1f(loc("u_yellow_below_m"), static_cast<float>(c.yellow_below_ft * units::kFeetToMetres));
   glUniform3fv(loc("u_view_forward"), 1, glm::value_ptr(glm::vec3(camera.forward_enu())));
   glUniform3fv(loc("u_sun_direction"), 1, glm::value_ptr(sun_direction));
   double azimuth = std::fmod(s.sun_azimuth_deg, 360.0);

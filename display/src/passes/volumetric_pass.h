@@ -11,7 +11,6 @@ class VolumetricPass final : public PostPass {
  public:
   static Result<std::unique_ptr<PostPass>> create();
   const char* name() const override { return "volumetric"; }
-  bool enabled(const RenderSettings& settings) const override { return settings.volumetric.enabled; }
   bool prepare(const FrameContext& frame) override;
 
  private:

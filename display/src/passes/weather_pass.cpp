@@ -12,12 +12,11 @@
 #include <glm/trigonometric.hpp>
 
 #include "svs/display/weather_scales.h"
+#include "svs/core/units.h"
 
 namespace svs::display {
 
 namespace {
-
-constexpr double kFt = 0.3048;
 constexpr double kKtPerMps = 1.0 / 0.514444;
 
 gl::Texture make_texture_2d(GLenum internal_format, int w, int h, GLenum filter) {
@@ -336,7 +335,7 @@ void WeatherLayers::prepare(const FrameContext& frame) {
   key.origin_lon = frame.scene_origin_lon_deg;
   key.layer = -1;
   if (m.grid && s.slice == WeatherSlice::kAircraftAltitude) {
-    const double ft = frame.eye_height_m / kFt;
+    const double ft = frame.eye_height_m / units::kFeetToMetres;
     const auto& bases = m.grid->layer_base_ft;
     key.layer = static_cast<int>(std::upper_bound(bases.begin(), bases.end(), static_cast<float>(ft)) - bases.begin()) - 1;
     key.layer = std::max(0, key.layer);
@@ -399,7 +398,7 @@ void WeatherLayers::Impl::build_candidates(const FrameContext& frame, const Glyp
         if (speed < 0.5) continue;  // calm: no direction to show
         const double lon = g.west_lon_deg + (col + 0.5) * g.cell_lon_deg;
         Candidate cand;
-        cand.enu = camera.to_enu(lat, lon, mid_ft * kFt);
+        cand.enu = camera.to_enu(lat, lon, mid_ft * units::kFeetToMetres);
         cand.direction = glm::vec3(glm::normalize(wind));
         cand.speed_kt = static_cast<float>(speed * kKtPerMps);
         cand.col = col / stride;
@@ -479,8 +478,8 @@ void WeatherLayers::Impl::build_cells(const FrameContext& frame) {
     if (n < 3) continue;
     std::vector<glm::dvec3> base(n), top(n);
     for (std::size_t i = 0; i < n; ++i) {
-      base[i] = camera.to_enu(cell.polygon[i][0], cell.polygon[i][1], cell.base_ft * kFt);
-      top[i] = camera.to_enu(cell.polygon[i][0], cell.polygon[i][1], cell.top_ft * kFt);
+      base[i] = camera.to_enu(cell.polygon[i][0], cell.polygon[i][1], cell.base_ft * units::kFeetToMetres);
+      top[i] = camera.to_enu(cell.polygon[i][0], cell.polygon[i][1], cell.top_ft * units::kFeetToMetres);
     }
     // Counter-clockwise seen from above, whatever order the sender used (faces are culled).
     double area2 = 0.0;

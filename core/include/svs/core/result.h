@@ -2,8 +2,10 @@
 //
 // Decoders, readers and loaders never throw on bad input: they return a
 // Result<T> holding either the value or an Error naming what was wrong
-// (cesium-native's Result / Filament's precondition split). Programming errors
-// assert instead. Replace with std::expected once the toolchain is C++23.
+// (cesium-native's Result / Filament's precondition split). A codec with its
+// own typed failure uses Result<T, ItsFailure> (datalink's Decoded, the NEXRAD
+// reader's Level3Result). Programming errors assert instead. Replace with
+// std::expected once the toolchain is C++23.
 #pragma once
 
 #include <cassert>
@@ -33,11 +35,11 @@ inline Error make_error(ErrorCode code, std::string message) {
   return Error{code, std::move(message)};
 }
 
-template <typename T>
+template <typename T, typename E = Error>
 class [[nodiscard]] Result {
  public:
   Result(T value) : storage_(std::move(value)) {}        // NOLINT: implicit by design
-  Result(Error error) : storage_(std::move(error)) {}    // NOLINT: implicit by design
+  Result(E error) : storage_(std::move(error)) {}        // NOLINT: implicit by design
 
   bool ok() const noexcept { return std::holds_alternative<T>(storage_); }
   explicit operator bool() const noexcept { return ok(); }
@@ -50,10 +52,10 @@ class [[nodiscard]] Result {
   T& operator*() & { return value(); }
   const T& operator*() const& { return value(); }
 
-  const Error& error() const& { assert(!ok()); return std::get<Error>(storage_); }
+  const E& error() const& { assert(!ok()); return std::get<E>(storage_); }
 
  private:
-  std::variant<T, Error> storage_;
+  std::variant<T, E> storage_;
 };
 
 // Result<void> analogue.

@@ -11,6 +11,8 @@
 #include <utility>
 #include <variant>
 
+#include "svs/core/result.h"
+
 namespace svs::datalink {
 
 enum class DecodeError : std::uint8_t {
@@ -44,22 +46,6 @@ inline DecodeFailure decode_failure(DecodeError kind, std::string detail) {
 
 // Result<T> of svs/core with a typed decode error.
 template <typename T>
-class [[nodiscard]] Decoded {
- public:
-  Decoded(T value) : storage_(std::move(value)) {}                // NOLINT: implicit by design
-  Decoded(DecodeFailure failure) : storage_(std::move(failure)) {}  // NOLINT: implicit by design
-
-  bool ok() const noexcept { return std::holds_alternative<T>(storage_); }
-  explicit operator bool() const noexcept { return ok(); }
-  T& value() & { assert(ok()); return std::get<T>(storage_); }
-  const T& value() const& { assert(ok()); return std::get<T>(storage_); }
-  T&& value() && { assert(ok()); return std::get<T>(std::move(storage_)); }
-  const T* operator->() const { return &value(); }
-  const T& operator*() const& { return value(); }
-  const DecodeFailure& error() const& { assert(!ok()); return std::get<DecodeFailure>(storage_); }
-
- private:
-  std::variant<T, DecodeFailure> storage_;
-};
+using Decoded = Result<T, DecodeFailure>;
 
 }  // namespace svs::datalink

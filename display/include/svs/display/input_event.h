@@ -1,6 +1,6 @@
 // svs/display/input_event.h — a window-system-neutral input event. The
 // platform (display/src/platform/x11_platform.cpp) only translates and
-// delivers these; what they do is svs/display/interactive.h's business.
+// delivers these; what they do is svs/app/interactive.h's business.
 #pragma once
 
 #include <string>

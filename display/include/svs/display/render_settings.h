@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "svs/core/units.h"
+
 namespace svs::display {
 
 // Layer ids written into the G-buffer; post passes apply per layer.
@@ -64,7 +66,7 @@ struct EdgeSettings {
 struct GridSettings {
   bool enabled = true;
   bool arc_minutes = false;     // false: metres in the scene's ENU plane
-  double spacing_m = 1852.0;    // one nautical mile
+  double spacing_m = units::kMetresPerNm;    // one nautical mile
   double spacing_arcmin = 1.0;
   double width_px = 1.2;
   Rgb colour{1.0f, 1.0f, 1.0f};
@@ -228,7 +230,8 @@ struct RenderSettings {
   RunwaySettings runways;
   TrafficSettings traffic;
   WeatherSettings weather;
-  // Post-processing order after the G-buffer; names from post_pass_names().
+  // Post-processing order after the G-buffer; names from the pass table
+  // (svs/display/pass_registry.h), which a test checks this default against.
   std::vector<std::string> order{"shading", "weather", "edges", "grid", "aerial", "fog", "dof", "volumetric"};
   bool profile_passes = false;   // glFinish + time around every pass
   // Consecutive pointwise passes (all but dof, volumetric) run as one generated
@@ -236,7 +239,7 @@ struct RenderSettings {
   bool fuse_passes = true;
 };
 
-// The post-pass names `order` may contain.
+// The post-pass names `order` may contain (the pass table's, in its order).
 const std::vector<std::string>& post_pass_names();
 
 }  // namespace svs::display

@@ -19,6 +19,7 @@
 #include "svs/display/trajectory.h"
 #include "svs/display/camera.h"
 #include "svs/display/capture.h"
+#include "svs/display/frame_view.h"
 #include "svs/display/platform.h"
 #include "svs/display/render_settings.h"
 #include "svs/display/terrain_coverage.h"
@@ -90,42 +91,24 @@ class Renderer {
   // Blocks until the LOD pager has loaded everything requested so far (tools
   // and tests that want a complete frame; the frame loop never calls it).
   void wait_for_paging();
-  // The chunked LOD's screen-space error bound from now on (the degrade
-  // policy's last step); no effect on a grid-mesh terrain. Returns whether a
-  // LOD terrain took it.
-  bool set_lod_tau_px(double tau_px);
-  void set_settings(const RenderSettings& settings);
-  const RenderSettings& settings() const;
-
-  // Geo-spatial data layers, drawn after the post passes and before the 2D
-  // overlay, depth-tested against the G-buffer's terrain depth (hidden parts
-  // ghosted or dropped); docs/rendering.md "Trajectory, runways and traffic".
-  // Each takes plain values, copies them and replaces what was set before (an
-  // empty value removes the layer). Positions are geodetic and are placed at
+  // Geo-spatial data layers of the scene (traffic is the frame's, FrameView),
+  // drawn after the post passes and before the 2D overlay, depth-tested
+  // against the G-buffer's terrain depth (hidden parts ghosted or dropped);
+  // docs/rendering.md "Trajectory, runways and traffic". Each takes plain
+  // values, copies them and replaces what was set before (an empty value
+  // removes the layer). Positions are geodetic and are placed at
   // the next render() with that camera's scene frame and geoid, the way the
   // camera places the eye, so they can be set before the terrain or camera.
   // Styles: RenderSettings::trajectory / runways / traffic.
   void set_trajectory(const Trajectory& path);
   void set_runways(const std::vector<terrain::Runway>& runways, const LandingRunway& landing = {});
-  // Called per frame by the frame loop with the snapshot's traffic (cheap: no GL work here).
-  void set_traffic(const std::vector<TrafficTarget>& traffic);
-  // Weather from the datalink (svs/datalink/weather.h), e.g. the StateSnapshot's
-  // weather_grid and hazards: the grid colours the terrain (intrinsic), drives
-  // the hazard highlighting and the wind arrows; the hazard cells are drawn as
-  // volumes ([weather] settings). Null removes a part. The pointers are kept:
-  // the same pointer again costs nothing, a new one re-derives the textures on
-  // the next render, so the frame loop may call this every frame.
-  void set_weather(std::shared_ptr<const datalink::WeatherGrid> grid, std::shared_ptr<const datalink::HazardSet> hazards);
-  // Same from plain values (copied).
-  void set_weather(const datalink::WeatherGrid& grid, const datalink::HazardSet& hazards);
   // The font of the weather legends (a bar per active colour scale, top left,
   // drawn under the caller's overlay); without one no legend is drawn.
   void set_legend_font(const symbology::Font& font);
 
-  // Draws the frame into the offscreen target. overlay may be null. Without
-  // valid position and attitude the caller passes draw_terrain = false: a
-  // certified SVS removes the synthetic terrain rather than draw it wrong.
-  Result<RenderStats> render(const Camera& camera, const symbology::Overlay* overlay, bool draw_terrain = true);
+  // Draws the frame into the offscreen target: the terrain and its methods,
+  // the layers and weather of view, then view.overlay.
+  Result<RenderStats> render(const FrameView& view);
   // Blocks until the GPU has finished (frame timing is taken after this).
   void finish();
   // Copies the frame to the window's default framebuffer and swaps; no-op headless.

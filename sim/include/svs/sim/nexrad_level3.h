@@ -42,21 +42,7 @@ struct Level3Failure {
 };
 
 template <typename T>
-class [[nodiscard]] Level3Result {
- public:
-  Level3Result(T value) : storage_(std::move(value)) {}                  // NOLINT: implicit by design
-  Level3Result(Level3Failure failure) : storage_(std::move(failure)) {}  // NOLINT: implicit by design
-  bool ok() const noexcept { return std::holds_alternative<T>(storage_); }
-  explicit operator bool() const noexcept { return ok(); }
-  const T& value() const& { return std::get<T>(storage_); }
-  T&& value() && { return std::get<T>(std::move(storage_)); }
-  const T* operator->() const { return &value(); }
-  const T& operator*() const& { return value(); }
-  const Level3Failure& error() const& { return std::get<Level3Failure>(storage_); }
-
- private:
-  std::variant<T, Level3Failure> storage_;
-};
+using Level3Result = Result<T, Level3Failure>;
 
 struct Level3Radial {
   double start_angle_deg = 0.0;  // clockwise from true north

@@ -12,11 +12,12 @@
 #include <glm/ext/vector_double3.hpp>
 
 #include "svs/core/result.h"
+#include "svs/core/units.h"
 
 namespace svs::terrain {
 
-inline constexpr double kFeetToMetres = 0.3048;
-inline constexpr double kMetresToFeet = 1.0 / 0.3048;
+using units::kFeetToMetres;
+using units::kMetresToFeet;
 
 // Geodetic position. height_m is above the WGS84 ellipsoid unless the caller
 // says otherwise (SRTM heights are orthometric, above EGM96).

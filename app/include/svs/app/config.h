@@ -1,0 +1,128 @@
+// svs/app/config.h — the one human-readable configuration file (TOML).
+//
+// Every option of the svs program lives here; CLI flags override the file.
+// Loading validates: an unknown key or a bad value is an Error naming the key
+// and the expected form. docs/config.md is the reference.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "svs/core/result.h"
+#include "svs/display/camera.h"
+#include "svs/display/degrade.h"
+#include "svs/display/display_health.h"
+#include "svs/display/render_settings.h"
+#include "svs/symbology/declutter.h"
+
+namespace svs::app {
+
+struct TerrainConfig {
+  std::string dem;              // DEM file (.hgt / .tif); empty = built-in procedural terrain
+  std::string geoid;            // GeographicLib .pgm geoid; empty = heights taken as ellipsoidal
+  std::string pyramid;          // `svs prep` tile pyramid: chunked LOD instead of the DEM grid mesh
+  double tau_px = 1.0;          // LOD screen-space error bound, pixels
+  std::int64_t cache_mb = 192;  // LOD tile cache budget
+  double radius_m = 40000.0;    // half side of the meshed window around the camera
+  std::int64_t max_triangles = 200000;  // mesh budget (see README: llvmpipe at 30 Hz)
+  std::int64_t procedural_seed = 7;
+};
+
+struct ViewConfig {
+  std::int64_t width_px = 1024;
+  std::int64_t height_px = 768;
+  double horizontal_fov_deg = 65.0;
+};
+
+struct RunConfig {
+  double rate_hz = 30.0;
+  std::int64_t frames = 150;
+  bool window = false;
+  std::string output_dir = "svs-out";   // captured frames + timing JSON
+  std::int64_t capture_every = 50;      // write every Nth frame as PNG; 0 = none
+  std::string timing_json = "timing.json";  // inside output_dir
+  bool scripted_flight = true;  // fly the built-in scripted path from the camera pose
+  display::DisplayHealthSettings health;  // DISPLAY caution after N missed deadlines in a row
+  bool watch_config = true;      // reload the --config file when it changes
+};
+
+struct SymbologyConfig {
+  symbology::Declutter declutter = symbology::Declutter::kFull;
+};
+
+// The live datalink of `svs run`: receive endpoints, as `svs monitor` takes them.
+// Empty: no datalink (the scripted flight or the held pose drives the view).
+struct DatalinkSettings {
+  std::vector<std::string> udp;  // "xplane:49003", "gdl90:4000", "weather:4010"
+  std::vector<std::string> can;  // "canaerospace:can0"
+  std::string bind = "::";      // local address of the UDP endpoints
+  bool enabled() const { return !udp.empty() || !can.empty(); }
+};
+
+// GPIO discretes (libgpiod): names or offsets of lines on one chip; empty = not wired.
+struct DiscretesSettings {
+  bool enabled = false;
+  std::string chip = "gpiochip0";
+  std::string heartbeat_line;   // output: toggled once per presented frame
+  std::string fault_line;       // output: set while the display is degraded (deadline missed, pose invalid)
+  std::string svs_enable_line;  // input: low removes the synthetic terrain
+  std::string declutter_line;   // input: declutter step (counted)
+  std::string day_night_line;   // input: night
+  double debounce_s = 0.02;
+  bool active_low = false;
+};
+
+// Where the geo-spatial layers' data comes from ([runways] file/landing_*, [trajectory] file).
+struct LayerFiles {
+  std::string runways_file;      // OurAirports runways.csv; empty = no runways
+  std::string landing_airport;   // "PHLI": with landing_runway, the runway highlighted
+  std::string landing_runway;    // "17"
+  std::string trajectory_file;   // a recorded track (OpenSky CSV or G1000 log) drawn as the trajectory
+};
+
+struct Config {
+  TerrainConfig terrain;
+  DiscretesSettings discretes;
+  DatalinkSettings datalink;
+  ViewConfig view;
+  display::RenderSettings render;  // [sun] [shading] [colouring] [edges] [grid] [fog] [aerial] [dof] [volumetric] [passes]
+  display::AircraftPose camera{46.42, 7.87, 12000.0, 60.0, -4.0, 0.0};  // above the demo terrain's 3200 m peaks
+  RunConfig run;
+  LayerFiles layers;
+  std::string weather_file;  // [weather] file: a .svwx from `svs weather`; empty = no weather
+  SymbologyConfig symbology;
+  display::DegradeSettings degrade;  // [degrade]: the frame-budget degrade policy (svs run, svs bench)
+  std::string render_output = "svs-render.png";  // `svs render` output image
+  std::string source_path;  // the --config file it was loaded from ("" = none); not a key
+};
+
+// One option: where it lives in TOML and on the command line, and how to parse it.
+struct ConfigField {
+  enum class Type { kNumber, kInteger, kString, kBoolean, kChoice, kColour, kStringList };
+  std::string section;      // TOML table
+  std::string key;          // TOML key
+  std::string flag;         // CLI flag without dashes ("" = file only)
+  Type type = Type::kNumber;
+  std::string expected;     // "a number in [-90, 90]"
+  std::string help;
+  // Parses text into the field of cfg; false + message on a bad value.
+  std::function<bool(Config& cfg, const std::string& text, std::string& why)> set;
+  std::function<std::string(const Config& cfg)> get;  // TOML literal
+};
+
+const std::vector<ConfigField>& config_fields();
+
+// Reads and validates a TOML file over the defaults already in cfg.
+Status load_config_file(const std::string& path, Config& cfg);
+// Same from text (name used in messages).
+Status load_config_text(const std::string& text, const std::string& name, Config& cfg);
+// Sets one field by "section.key" or CLI flag name from text.
+Status set_config_value(Config& cfg, const std::string& name, const std::string& text);
+// Serialises every field (round-trips through load_config_text).
+std::string config_to_toml(const Config& cfg);
+// A Markdown table of every key: flag, expected form, default, meaning (docs/config.md).
+std::string config_reference_markdown();
+
+}  // namespace svs::app

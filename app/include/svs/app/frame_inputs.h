@@ -1,0 +1,45 @@
+// One frame's inputs from a StateStore snapshot — the step svs run, svs replay
+// and svs bench share: the PFD state (each value with its own quality) with
+// the display's own state over it (declutter, the previous frame's terrain
+// gap, the DISPLAY caution), the camera pose when attitude and position are
+// good, the GDL90 traffic and the datalink's weather products.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "svs/datalink/state_store.h"
+#include "svs/display/camera.h"
+#include "svs/display/renderer.h"
+#include "svs/display/terrain_coverage.h"
+#include "svs/symbology/pfd.h"
+
+namespace svs::app {
+
+symbology::Validity to_validity(datalink::Quality q);
+symbology::PfdState pfd_state_from(const datalink::StateSnapshot& snap);
+// Nothing when attitude or position is not good: the synthetic terrain must go.
+std::optional<display::AircraftPose> pose_from(const datalink::StateSnapshot& snap);
+
+// What the display knows of itself when a frame starts.
+struct DisplayState {
+  symbology::Declutter declutter = symbology::Declutter::kFull;
+  display::TerrainCoverage coverage;  // the previous frame's: a gap shows one frame late
+  bool display_degraded = false;      // DisplayHealth's caution
+};
+
+// The display's state over the aircraft's (TERRAIN UNAVAILABLE, DISPLAY, declutter).
+void add_display_state(symbology::PfdState& s, const DisplayState& display);
+
+struct FrameInputs {
+  symbology::PfdState pfd;
+  std::optional<display::AircraftPose> pose;
+  std::vector<display::TrafficTarget> traffic;
+  std::shared_ptr<const datalink::WeatherGrid> weather_grid;
+  std::shared_ptr<const datalink::HazardSet> hazards;
+};
+
+FrameInputs frame_inputs(const datalink::StateSnapshot& snap, const DisplayState& display);
+
+}  // namespace svs::app

@@ -1,0 +1,121 @@
+// svs/app/frame_loop.h — the one frame step of `svs run`, `svs replay` and
+// `svs bench`:
+//
+//   snapshot -> frame inputs (PFD state, pose, traffic, weather) -> camera
+//   -> remesh (grid terrain) -> overlay -> render(FrameView) -> finish
+//   ... the caller's clock ...
+//   -> health (DISPLAY caution) / degrade policy -> terrain coverage
+//
+// What differs between the three is outside the step: where the snapshot
+// comes from and which clock decides a deadline (the wall clock's FrameClock
+// for run and bench, the virtual clock's slot for replay), and what is done
+// with the finished frame (present, capture, latency). A change to the frame
+// itself is made here once.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "svs/app/config.h"
+#include "svs/app/frame_inputs.h"
+#include "svs/app/scene.h"
+#include "svs/core/clock.h"
+#include "svs/core/result.h"
+#include "svs/datalink/state_store.h"
+#include "svs/datalink/weather.h"
+#include "svs/display/camera.h"
+#include "svs/display/degrade.h"
+#include "svs/display/display_health.h"
+#include "svs/display/frame_clock.h"
+#include "svs/display/renderer.h"
+#include "svs/sim/weather_import.h"
+#include "svs/symbology/text.h"
+
+namespace svs::app {
+
+struct FrameLoopOptions {
+  bool layers = true;         // traffic and the datalink's weather drawn (replay may turn them off)
+  bool degrade = true;        // the [degrade] policy sheds work on long frames (replay: never, frames must not depend on timing)
+  bool log_health = false;    // log DISPLAY caution changes and terrain gaps (svs run)
+  std::string log_name = "frame";  // prefix of the log lines
+};
+
+// Per frame: what the caller decides.
+struct FrameOptions {
+  bool svs_enabled = true;  // the SVS-enable discrete: false removes the terrain
+  bool profile = false;     // per-section timing (a glFinish each: not a frame the display would show)
+};
+
+// What one step did, for the caller's records.
+struct FrameOutcome {
+  FrameInputs inputs;
+  display::RenderStats stats;
+  bool terrain_drawn = false;
+  TimePoint inputs_done{};  // frame inputs, remesh and overlay built
+  TimePoint submitted{};    // render() returned
+  TimePoint finished{};     // after finish()
+};
+
+class FrameLoop {
+ public:
+  // scene, renderer, font and camera must outlive the loop; the renderer has
+  // the scene's terrain attached.
+  FrameLoop(Scene& scene, const Config& cfg, display::Renderer& renderer, const symbology::Font& font,
+            display::Camera& camera, FrameLoopOptions options = {});
+
+  // Renders outside any clock (Mesa compiles shader variants on first use),
+  // with the overlay of the camera's pose when with_overlay, and once more
+  // profiled when profiled_too.
+  Status warm_up(bool with_overlay, bool profiled_too = false);
+
+  // One frame from the snapshot, rendered and finished.
+  Result<FrameOutcome> step(const datalink::StateSnapshot& snap, const FrameOptions& frame = {});
+
+  // The frame's deadline outcome: the DISPLAY caution (shown from the next
+  // frame), and with a wall-clock record the degrade policy (not for a
+  // profiled frame, whose glFinish per section the display never pays).
+  // Returns whether the policy changed the settings.
+  bool record_deadline(bool deadline_met, const display::FrameRecord* record = nullptr, bool profiled = false);
+  // Reads the finished frame's terrain coverage: TERRAIN UNAVAILABLE on the next.
+  Status read_coverage(std::uint64_t frame_index);
+
+  // The settings and LOD bound a key, a reload or a degrade step change.
+  void set_base(const display::RenderSettings& settings, double tau_px);
+  // The weather shown until the datalink delivers its own (the [weather] file's).
+  void set_weather(sim::WeatherProducts weather) { weather_ = std::move(weather); }
+
+  DisplayState& display_state() { return state_; }
+  const display::DisplayHealth& health() const { return health_; }
+  const display::DegradePolicy& degrade() const { return policy_; }
+  std::size_t remeshes() const { return remeshes_; }
+
+ private:
+  display::FrameView view(const symbology::Overlay* overlay, bool draw_terrain, bool profile) const;
+  Status keep_mesh_around_eye();
+
+  Scene& scene_;
+  const Config& cfg_;
+  display::Renderer& renderer_;
+  const symbology::Font& font_;
+  display::Camera& camera_;
+  FrameLoopOptions options_;
+  display::DegradePolicy policy_;
+  display::DisplayHealth health_;
+  DisplayState state_;
+  sim::WeatherProducts weather_;
+  std::vector<display::TrafficTarget> traffic_;
+  glm::dvec3 mesh_centre_;
+  std::size_t remeshes_ = 0;
+};
+
+// The [weather] file's products (none configured: empty). Errors name the file.
+Result<sim::WeatherProducts> load_weather(const Config& cfg);
+
+// The PFD of a one-frame tool: the configured pose is all it knows (attitude,
+// heading, altitude, position valid; everything else never received).
+symbology::PfdState pose_pfd_state(const display::AircraftPose& pose);
+symbology::Overlay pfd_overlay(const display::Camera& camera, const symbology::PfdState& state,
+                               const symbology::Font& font);
+
+}  // namespace svs::app

@@ -1,0 +1,76 @@
+#include "svs/app/frame_inputs.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "svs/app/layers.h"
+#include "svs/core/units.h"
+
+namespace svs::app {
+
+symbology::Validity to_validity(datalink::Quality q) {
+  switch (q) {
+    case datalink::Quality::kValid: return symbology::Validity::kValid;
+    case datalink::Quality::kStale: return symbology::Validity::kStale;
+    default: return symbology::Validity::kFailed;  // invalid, failed, never received: not drawn
+  }
+}
+
+namespace {
+symbology::PfdValue value(const datalink::ValueSnapshot& v) { return {v.value, to_validity(v.quality)}; }
+}  // namespace
+
+symbology::PfdState pfd_state_from(const datalink::StateSnapshot& snap) {
+  using datalink::ValueId;
+  symbology::PfdState s;
+  s.pitch_deg = value(snap[ValueId::kPitch]);
+  s.roll_deg = value(snap[ValueId::kRoll]);
+  s.heading_deg = value(snap[ValueId::kHeading]);
+  s.sideslip_deg = value(snap[ValueId::kSideslip]);
+  s.ias_kt = value(snap[ValueId::kIndicatedAirspeed]);
+  s.altitude_ft = value(snap[ValueId::kAltitudeMsl]);
+  s.baro_hpa = value(snap[ValueId::kBaroSetting]);
+  s.vs_fpm = value(snap[ValueId::kVerticalSpeed]);
+  s.radar_alt_ft = value(snap[ValueId::kRadioHeight]);
+  s.ground_speed_kt = value(snap[ValueId::kGroundSpeed]);
+  s.track_deg = value(snap[ValueId::kTrack]);
+  s.position = to_validity(snap.position.quality);
+  // Flight-path angle from vertical speed over ground speed; as good as the worse of the two.
+  if (s.vs_fpm.good() && s.ground_speed_kt.good() && s.ground_speed_kt.value > 1.0) {
+    s.fpa_deg = symbology::valid(std::atan2(s.vs_fpm.value / 60.0, s.ground_speed_kt.value * units::kFeetPerSecondPerKnot) * 180.0 /
+                                 std::numbers::pi);
+  } else {
+    s.fpa_deg.validity = s.vs_fpm.good() ? s.ground_speed_kt.validity : s.vs_fpm.validity;
+  }
+  return s;
+}
+
+std::optional<display::AircraftPose> pose_from(const datalink::StateSnapshot& snap) {
+  if (!snap.position.usable() || !snap.attitude.usable()) return std::nullopt;
+  return display::AircraftPose{snap.position.value.lat_deg,      snap.position.value.lon_deg,
+                               snap.position.value.altitude_ft_msl, snap.attitude.value.heading_deg,
+                               snap.attitude.value.pitch_deg,    snap.attitude.value.roll_deg};
+}
+
+void add_display_state(symbology::PfdState& s, const DisplayState& display) {
+  s.declutter = display.declutter;
+  s.display_degraded = display.display_degraded;
+  s.terrain_unavailable = display.coverage.gap;
+  if (display.coverage.gap) {
+    s.terrain_gap_px =
+        symbology::Point{static_cast<float>(display.coverage.gap_x_px), static_cast<float>(display.coverage.gap_y_px)};
+  }
+}
+
+FrameInputs frame_inputs(const datalink::StateSnapshot& snap, const DisplayState& display) {
+  FrameInputs in;
+  in.pfd = pfd_state_from(snap);
+  add_display_state(in.pfd, display);
+  in.pose = pose_from(snap);
+  in.traffic = traffic_from(snap);
+  in.weather_grid = snap.weather_grid;
+  in.hazards = snap.hazards;
+  return in;
+}
+
+}  // namespace svs::app

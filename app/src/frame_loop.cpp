@@ -1,0 +1,138 @@
+#include "svs/app/frame_loop.h"
+
+#include <cassert>
+#include <utility>
+
+#include <spdlog/spdlog.h>
+
+#include "svs/app/layers.h"
+#include "svs/symbology/pfd.h"
+
+namespace svs::app {
+
+symbology::PfdState pose_pfd_state(const display::AircraftPose& pose) {
+  symbology::PfdState s;
+  s.pitch_deg = symbology::valid(pose.pitch_deg);
+  s.roll_deg = symbology::valid(pose.roll_deg);
+  s.heading_deg = symbology::valid(pose.heading_deg);
+  s.altitude_ft = symbology::valid(pose.altitude_ft_msl);
+  s.position = symbology::Validity::kValid;
+  return s;
+}
+
+symbology::Overlay pfd_overlay(const display::Camera& camera, const symbology::PfdState& state,
+                               const symbology::Font& font) {
+  const symbology::PfdView view{camera.width_px(), camera.height_px(), camera.pixels_per_radian()};
+  return symbology::make_pfd_overlay(state, view, font);
+}
+
+Result<sim::WeatherProducts> load_weather(const Config& cfg) {
+  if (cfg.weather_file.empty()) return sim::WeatherProducts{};
+  return sim::read_weather_file(cfg.weather_file);
+}
+
+FrameLoop::FrameLoop(Scene& scene, const Config& cfg, display::Renderer& renderer, const symbology::Font& font,
+                     display::Camera& camera, FrameLoopOptions options)
+    : scene_(scene),
+      cfg_(cfg),
+      renderer_(renderer),
+      font_(font),
+      camera_(camera),
+      options_(std::move(options)),
+      policy_(cfg.degrade, 1.0 / cfg.run.rate_hz, cfg.render, cfg.terrain.tau_px, scene.uses_pyramid(cfg)),
+      health_(cfg.run.health),
+      mesh_centre_(camera.eye_enu()) {
+  assert(cfg.run.rate_hz > 0.0);
+  state_.declutter = cfg.symbology.declutter;
+}
+
+display::FrameView FrameLoop::view(const symbology::Overlay* overlay, bool draw_terrain, bool profile) const {
+  display::FrameView v;
+  v.camera = &camera_;
+  v.settings = policy_.settings();
+  v.settings.profile_passes = profile;
+  v.overlay = overlay;
+  v.draw_terrain = draw_terrain;
+  v.lod_tau_px = policy_.tau_px();
+  v.traffic = traffic_;
+  v.weather_grid = weather_.grid;
+  v.hazards = weather_.hazards;
+  return v;
+}
+
+Status FrameLoop::warm_up(bool with_overlay, bool profiled_too) {
+  const symbology::Overlay overlay =
+      with_overlay ? pfd_overlay(camera_, pose_pfd_state(camera_.pose()), font_) : symbology::Overlay{};
+  for (bool profiled : {false, true}) {
+    if (profiled && !profiled_too) break;
+    auto warm = renderer_.render(view(with_overlay ? &overlay : nullptr, true, profiled));
+    if (!warm) return warm.error();
+    renderer_.finish();
+  }
+  return {};
+}
+
+// Keeps the aircraft inside the inner half of the meshed window (grid terrain;
+// a pyramid's LOD follows the eye by itself).
+Status FrameLoop::keep_mesh_around_eye() {
+  if (scene_.uses_pyramid(cfg_) || glm::length(glm::dvec2(camera_.eye_enu() - mesh_centre_)) <= cfg_.terrain.radius_m / 2.0) {
+    return {};
+  }
+  if (Status s = remesh(scene_, cfg_, camera_.pose().lat_deg, camera_.pose().lon_deg); !s) return s;
+  if (Status s = renderer_.set_terrain(scene_.mesh, *scene_.frame, &scene_.dem); !s) return s;
+  mesh_centre_ = camera_.eye_enu();
+  ++remeshes_;
+  return {};
+}
+
+Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const FrameOptions& frame) {
+  FrameOutcome out;
+  out.inputs = frame_inputs(snap, state_);
+  const FrameInputs& in = out.inputs;
+  if (options_.layers) {
+    traffic_ = in.traffic;
+    // The datalink's weather replaces the configured file's once it has some.
+    if (in.weather_grid || in.hazards) weather_ = {in.weather_grid, in.hazards};
+  }
+  if (in.pose) camera_.set_pose(*in.pose);
+  if (Status s = keep_mesh_around_eye(); !s) return s.error();
+  const symbology::Overlay overlay = pfd_overlay(camera_, in.pfd, font_);
+  out.inputs_done = Clock::now();
+  out.terrain_drawn = in.pose.has_value() && frame.svs_enabled;
+  auto stats = renderer_.render(view(&overlay, out.terrain_drawn, frame.profile));
+  if (!stats) return stats.error();
+  out.submitted = Clock::now();
+  renderer_.finish();
+  out.finished = Clock::now();
+  out.stats = std::move(*stats);
+  return out;
+}
+
+bool FrameLoop::record_deadline(bool deadline_met, const display::FrameRecord* record, bool profiled) {
+  const bool was = health_.caution();
+  state_.display_degraded = health_.record(deadline_met);
+  if (options_.log_health && was != health_.caution()) {
+    spdlog::warn("{} {}: DISPLAY caution {}", options_.log_name, record ? record->index : 0,
+                 health_.caution() ? "raised" : "cleared");
+  }
+  if (record == nullptr || profiled || !options_.degrade) return false;
+  if (!policy_.record(record->index, record->start_s, record->frame_ms)) return false;
+  const display::DegradeEvent& e = policy_.events().back();
+  spdlog::warn("{} {} at {:.2f} s ({:.1f} ms): degrade {}, level {}", options_.log_name, e.frame, e.t_s, e.frame_ms,
+               e.action, e.level);
+  return true;
+}
+
+Status FrameLoop::read_coverage(std::uint64_t frame_index) {
+  auto measured = renderer_.read_terrain_coverage();
+  if (!measured) return measured.error();
+  if (options_.log_health && measured->gap && !state_.coverage.gap) {
+    spdlog::warn("{} {}: terrain database gap in view", options_.log_name, frame_index);
+  }
+  state_.coverage = std::move(*measured);
+  return {};
+}
+
+void FrameLoop::set_base(const display::RenderSettings& settings, double tau_px) { policy_.set_base(settings, tau_px); }
+
+}  // namespace svs::app

@@ -1,0 +1,31 @@
+#include "svs/app/live_datalink.h"
+
+#include <cstdio>
+
+#include "svs/app/datalink_options.h"
+
+namespace svs::app {
+
+Result<std::unique_ptr<datalink::Datalink>> start_live_datalink(const app::Config& cfg, datalink::StateStore& store) {
+  datalink::DatalinkConfig dl;
+  auto udp = parse_udp_list(cfg.datalink.udp, cfg.datalink.bind, false);
+  if (!udp) return make_error(udp.error().code, "[datalink] udp: " + udp.error().message);
+  std::vector<datalink::Protocol> udp_protocols;
+  for (const auto& e : *udp) udp_protocols.push_back(e.protocol);
+  dl.udp = std::move(*udp);
+  for (const std::string& item : cfg.datalink.can) {
+    auto can = parse_can(item, false);
+    if (!can) return make_error(can.error().code, "[datalink] can: " + can.error().message);
+    dl.can.push_back(std::move(*can));
+  }
+  auto link = datalink::Datalink::start(std::move(dl), store);
+  if (!link) return link.error();
+  const auto ports = (*link)->udp_ports();
+  for (std::size_t i = 0; i < ports.size(); ++i) {
+    std::printf("svs run: receiving %s on UDP port %u\n", datalink::to_string(udp_protocols[i]), ports[i]);
+  }
+  for (const std::string& item : cfg.datalink.can) std::printf("svs run: receiving %s\n", item.c_str());
+  return link;
+}
+
+}  // namespace svs::app

@@ -1,0 +1,61 @@
+#include "svs/app/prep.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "svs/terrain/prep.h"
+
+namespace svs::app {
+
+CLI::App* add_prep_command(CLI::App& app, PrepArgs& args) {
+  CLI::App* cmd = app.add_subcommand(
+      "prep", "preprocess DEM files (SRTM .hgt tiles side by side form a mosaic; GeoTIFF) into a terrain "
+              "tile pyramid (docs/formats/terrain-pyramid.md); a no-op when the output is up to date");
+  cmd->add_option("inputs", args.inputs, "DEM files (.hgt, .tif)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", args.output, "pyramid file to write (e.g. kauai.svsp)")->required();
+  cmd->add_option("--threads", args.threads, "worker threads (default: all cores)")->check(CLI::Range(0, 256));
+  cmd->add_flag("--force", args.force, "rebuild even when the output is up to date");
+  cmd->add_flag("-q,--quiet", args.quiet, "no progress bar");
+  return cmd;
+}
+
+namespace {
+
+void draw_bar(const char* stage, std::size_t done, std::size_t total) {
+  constexpr int kWidth = 40;
+  const double f = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+  const int fill = static_cast<int>(f * kWidth);
+  std::fprintf(stderr, "\r%-9s [%.*s%*s] %3d%% %zu/%zu", stage, fill, "########################################",
+               kWidth - fill, "", static_cast<int>(f * 100.0), done, total);
+  if (done == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+int command_prep(const PrepArgs& args) {
+  terrain::PrepOptions options;
+  options.threads = args.threads;
+  options.force = args.force;
+  if (!args.quiet && ::isatty(STDERR_FILENO)) options.progress = draw_bar;
+  auto summary = terrain::prep_terrain(args.inputs, args.output, options);
+  if (!summary) {
+    std::fprintf(stderr, "svs: error: %s\n", summary.error().message.c_str());
+    return 1;
+  }
+  if (summary->up_to_date) {
+    std::printf("prep: %s is up to date (%zu tiles, %zu bytes); nothing to do\n", args.output.c_str(), summary->tiles,
+                summary->bytes);
+    return 0;
+  }
+  std::printf("prep: %zu tiles in %d levels, %zu bytes from %zu input bytes, %zu voids filled, %.2f s -> %s\n",
+              summary->tiles, summary->levels, summary->bytes, summary->input_bytes, summary->void_count,
+              summary->seconds, args.output.c_str());
+  return 0;
+}
+
+}  // namespace svs::app

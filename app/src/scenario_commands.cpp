@@ -1,0 +1,163 @@
+// svs replay SCENARIO --out DIR   (simulator + display, virtual clock, loopback UDP / CAN)
+// svs sim SCENARIO --udp HOST --can IFACE   (live: sends in real time for `svs run`)
+#include "svs/app/scenario_commands.h"
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include "svs/app/datalink_options.h"
+#include "svs/app/replay.h"
+#include "svs/app/session.h"
+#include "svs/datalink/transport.h"
+#include "svs/app/config.h"
+#include "svs/sim/simulator.h"
+
+namespace svs::app {
+namespace {
+
+struct ReplayArgs {
+  std::string scenario = "default";
+  std::string out_dir = "svs-replay";
+  std::string config_path;
+  std::string size;
+  std::string can_interface;
+  double max_duration_s = 0.0;
+  double rate_hz = 0.0;
+  double max_latency_ms = 0.0;
+};
+
+int run_replay_command(const ReplayArgs& a) {
+  ReplayOptions o;
+  o.scenario = a.scenario;
+  o.out_dir = a.out_dir;
+  o.can_interface = a.can_interface;
+  o.max_duration_s = a.max_duration_s;
+  o.frame_rate_hz = a.rate_hz;
+  o.max_latency_ms = a.max_latency_ms;
+  o.progress = true;
+  if (Status s = apply_display_options(o.display, a.config_path, a.size); !s) {
+    std::fprintf(stderr, "svs: error: %s\n", s.error().message.c_str());
+    return 1;
+  }
+  o.size_from_scenario = a.size.empty();
+  return command_replay(o);
+}
+
+struct SimArgs {
+  std::string scenario = "default";
+  std::string udp_host;
+  std::vector<std::string> ports;  // PROTO:PORT overrides
+  std::string can_interface;
+  double speed = 1.0;
+  bool loop = false;
+};
+
+int run_sim_command(const SimArgs& a) {
+  auto sc = sim::load_scenario(a.scenario);
+  if (!sc) {
+    std::fprintf(stderr, "svs: error: %s\n", sc.error().message.c_str());
+    return 1;
+  }
+  std::map<datalink::Protocol, std::uint16_t> port;
+  for (const sim::StreamSpec& s : sc->datalink.streams) port[s.protocol] = datalink::default_port(s.protocol);
+  auto overrides = parse_udp_list(a.ports, "", false);
+  if (!overrides) {
+    std::fprintf(stderr, "svs: error: --port: %s\n", overrides.error().message.c_str());
+    return 1;
+  }
+  for (const auto& e : *overrides) port[e.protocol] = e.port;
+  std::map<datalink::Protocol, datalink::UdpSender> udp;
+  std::optional<datalink::CanSender> can;
+  for (const auto& [p, number] : port) {
+    if (datalink::is_can(p)) {
+      if (a.can_interface.empty()) {
+        std::fprintf(stderr, "svs: error: %s sends %s over CAN: give --can IFACE\n", sc->name.c_str(), datalink::to_string(p));
+        return 1;
+      }
+      if (!can) {
+        auto s = datalink::CanSender::open(a.can_interface);
+        if (!s) {
+          std::fprintf(stderr, "svs: error: %s\n", s.error().message.c_str());
+          return 1;
+        }
+        can.emplace(std::move(*s));
+      }
+      continue;
+    }
+    if (a.udp_host.empty()) {
+      std::fprintf(stderr, "svs: error: %s sends %s over UDP: give --udp HOST\n", sc->name.c_str(), datalink::to_string(p));
+      return 1;
+    }
+    auto s = datalink::UdpSender::open(a.udp_host, number);
+    if (!s) {
+      std::fprintf(stderr, "svs: error: %s\n", s.error().message.c_str());
+      return 1;
+    }
+    udp.emplace(p, std::move(*s));
+    std::printf("svs sim: %s -> %s:%u\n", datalink::to_string(p), a.udp_host.c_str(), number);
+  }
+  if (can) std::printf("svs sim: CAN -> %s\n", a.can_interface.c_str());
+  install_stop_handlers();
+  std::uint64_t sent = 0, errors = 0;
+  do {
+    auto simulator = sim::Simulator::create(*sc);
+    if (!simulator) {
+      std::fprintf(stderr, "svs: error: %s\n", simulator.error().message.c_str());
+      return 1;
+    }
+    std::printf("svs sim: %s, %.1f s at %.2fx real time\n", sc->name.c_str(), (*simulator)->duration_s(), a.speed);
+    std::fflush(stdout);
+    const TimePoint start = Clock::now();
+    // Real time: advance in 2 ms steps and send what fell due, each at its time.
+    for (double t = 0.0; t <= (*simulator)->duration_s() && !stop_requested().load(); t += 0.002) {
+      for (const sim::Outgoing& m : (*simulator)->advance_to(t)) {
+        std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(Duration(m.t_s / a.speed)));
+        const Status s = m.is_can() ? can->send(m.frame) : udp.at(m.protocol).send(m.bytes);
+        if (s) {
+          ++sent;
+        } else if (errors++ < 5) {
+          std::fprintf(stderr, "svs sim: warning: %s\n", s.error().message.c_str());
+        }
+      }
+    }
+  } while (a.loop && !stop_requested().load());
+  std::printf("svs sim: sent %llu messages, %llu send errors\n", static_cast<unsigned long long>(sent),
+              static_cast<unsigned long long>(errors));
+  return errors > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+void add_replay_command(CLI::App& app) {
+  auto a = std::make_shared<ReplayArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay", "fly a scenario through the real datalink into the display on a virtual clock; write frames, "
+                "contact sheet, frame-time plot and stats.json (docs/scenarios.md)");
+  cmd->add_option("scenario", a->scenario, "scenario file, or \"default\" (built in)");
+  cmd->add_option("--out", a->out_dir, "output folder (created)");
+  cmd->add_option("--config", a->config_path, "display configuration (TOML); terrain and size come from the scenario");
+  cmd->add_option("--size", a->size, "override the scenario's image size, WIDTHxHEIGHT");
+  cmd->add_option("--can", a->can_interface, "SocketCAN interface for a scenario's CAN streams (e.g. vcan0)");
+  cmd->add_option("--max-duration", a->max_duration_s, "stop after this many simulated seconds");
+  cmd->add_option("--max-latency-ms", a->max_latency_ms, "override the scenario's latency p99 bound (checks.max_latency_ms)")
+      ->check(CLI::Range(1.0, 1e6));
+  cmd->add_option("--rate", a->rate_hz, "frame rate of the replay (default: the scenario's)")->check(CLI::Range(1.0, 240.0));
+  cmd->callback([a] { throw CLI::RuntimeError(run_replay_command(*a)); });
+}
+
+void add_sim_command(CLI::App& app) {
+  auto a = std::make_shared<SimArgs>();
+  CLI::App* cmd = app.add_subcommand("sim", "send a scenario's datalink traffic live, in real time (for svs run / monitor)");
+  cmd->add_option("scenario", a->scenario, "scenario file, or \"default\" (built in)");
+  cmd->add_option("--udp", a->udp_host, "destination host for the UDP streams (numeric IPv4/IPv6)");
+  cmd->add_option("--port", a->ports, "PROTO:PORT, e.g. xplane:49003 (default: each protocol's usual port)");
+  cmd->add_option("--can", a->can_interface, "SocketCAN interface for the CAN streams");
+  cmd->add_option("--speed", a->speed, "time factor (2 = twice real time)")->check(CLI::Range(0.05, 100.0));
+  cmd->add_flag("--loop", a->loop, "start over at the end");
+  cmd->callback([a] { throw CLI::RuntimeError(run_sim_command(*a)); });
+}
+
+}  // namespace svs::app

@@ -1,0 +1,143 @@
+#include <gtest/gtest.h>
+
+#include "svs/app/config.h"
+
+using namespace svs;
+using namespace svs::display;
+using namespace svs::app;
+
+TEST(Config, LoadsEveryKnownKeyOverDefaults) {
+  Config cfg;
+  const Status s = load_config_text(R"(
+[terrain]
+dem = "N22W160.hgt"
+max_triangles = 5000
+[camera]
+lat_deg = 22.1
+lon_deg = -159.6
+alt_ft = 6000
+heading_deg = 90.0
+[run]
+rate_hz = 60
+window = true
+)", "test.toml", cfg);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_EQ(cfg.terrain.dem, "N22W160.hgt");
+  EXPECT_EQ(cfg.terrain.max_triangles, 5000);
+  EXPECT_DOUBLE_EQ(cfg.camera.lon_deg, -159.6);
+  EXPECT_DOUBLE_EQ(cfg.camera.altitude_ft_msl, 6000.0);  // integer accepted for a float
+  EXPECT_DOUBLE_EQ(cfg.run.rate_hz, 60.0);
+  EXPECT_TRUE(cfg.run.window);
+  EXPECT_EQ(cfg.view.width_px, 1024);  // untouched default
+}
+
+TEST(Config, RejectsUnknownKeyNamingIt) {
+  Config cfg;
+  const Status s = load_config_text("[camera]\naltitude = 3\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::kConfig);
+  EXPECT_NE(s.error().message.find("unknown key 'camera.altitude'"), std::string::npos) << s.error().message;
+}
+
+TEST(Config, RejectsUnknownSection) {
+  Config cfg;
+  const Status s = load_config_text("[cameras]\nlat_deg = 3\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("cameras.lat_deg"), std::string::npos) << s.error().message;
+}
+
+TEST(Config, RejectsOutOfRangeValueWithExpectedForm) {
+  Config cfg;
+  const Status s = load_config_text("[camera]\nlat_deg = 123.0\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("camera.lat_deg: expected a number in [-90.0, 90.0]"), std::string::npos)
+      << s.error().message;
+  EXPECT_DOUBLE_EQ(cfg.camera.lat_deg, Config{}.camera.lat_deg);  // nothing half-applied
+}
+
+TEST(Config, RejectsWrongType) {
+  Config cfg;
+  Status s = load_config_text("[run]\nframes = \"many\"\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("run.frames: expected an integer"), std::string::npos) << s.error().message;
+  s = load_config_text("[run]\nframes = 2.5\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  s = load_config_text("[run]\nwindow = 1\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("true or false"), std::string::npos);
+}
+
+TEST(Config, ReportsTomlSyntaxErrorWithLine) {
+  Config cfg;
+  const Status s = load_config_text("[camera]\nlat_deg = = 3\n", "broken.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("broken.toml:2:"), std::string::npos) << s.error().message;
+}
+
+TEST(Config, CliFlagOverridesAndValidates) {
+  Config cfg;
+  ASSERT_TRUE(set_config_value(cfg, "alt-ft", "6000").ok());
+  EXPECT_DOUBLE_EQ(cfg.camera.altitude_ft_msl, 6000.0);
+  ASSERT_TRUE(set_config_value(cfg, "camera.roll_deg", "-12.5").ok());
+  EXPECT_DOUBLE_EQ(cfg.camera.roll_deg, -12.5);
+  const Status bad = set_config_value(cfg, "rate", "fast");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("--rate: expected a number in [1.0, 240.0], got 'fast'"), std::string::npos)
+      << bad.error().message;
+  EXPECT_FALSE(set_config_value(cfg, "no-such-flag", "1").ok());
+}
+
+TEST(Config, SavedTomlLoadsBackToTheSameConfig) {
+  Config a;
+  a.terrain.dem = "some \"quoted\" path.hgt";
+  a.camera.heading_deg = 123.456789;
+  a.run.window = true;
+  a.view.width_px = 640;
+  const std::string text = config_to_toml(a);
+  Config b;
+  const Status s = load_config_text(text, "saved.toml", b);
+  ASSERT_TRUE(s.ok()) << s.error().message << "\n" << text;
+  EXPECT_EQ(config_to_toml(b), text);
+  EXPECT_EQ(b.terrain.dem, a.terrain.dem);
+  EXPECT_DOUBLE_EQ(b.camera.heading_deg, a.camera.heading_deg);
+  EXPECT_TRUE(b.run.window);
+  EXPECT_EQ(b.view.width_px, 640);
+}
+
+TEST(Config, MissingFileIsAnIoError) {
+  Config cfg;
+  const Status s = load_config_file("/nonexistent/svs.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().code, ErrorCode::kIo);
+}
+
+TEST(Config, DegradeTableLoadsAndChecksItsSteps) {
+  Config cfg;
+  Status s = load_config_text(R"(
+[degrade]
+enabled = false
+order = ["volumetric", "dof", "tau"]
+shed_above = 0.95
+shed_after = 2
+restore_below = 0.5
+restore_after = 60
+tau_step = 2.0
+tau_cap_px = 3.0
+)", "degrade.toml", cfg);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_FALSE(cfg.degrade.enabled);
+  EXPECT_EQ(cfg.degrade.order, (std::vector<std::string>{"volumetric", "dof", "tau"}));
+  EXPECT_EQ(cfg.degrade.shed_after, 2);
+  EXPECT_DOUBLE_EQ(cfg.degrade.tau_cap_px, 3.0);
+  // A step twice, an unknown step, and thresholds that would shed and restore in turn.
+  s = load_config_text("[degrade]\norder = [\"dof\", \"dof\"]\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("degrade.order"), std::string::npos) << s.error().message;
+  s = load_config_text("[degrade]\norder = [\"blur\"]\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("got 'blur'"), std::string::npos) << s.error().message;
+  s = load_config_text("[degrade]\nshed_above = 0.5\nrestore_below = 0.7\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("must be below degrade.shed_above"), std::string::npos) << s.error().message;
+  EXPECT_EQ(cfg.degrade.order, (std::vector<std::string>{"volumetric", "dof", "tau"}));  // nothing half-applied
+}
