@@ -10,6 +10,7 @@ add_library(svs_datalink
   src/canfix.cpp
   src/xplane.cpp
   src/flightgear.cpp
+  src/flightgear_native.cpp
   src/weather.cpp
   src/fisb.cpp
   src/candump.cpp

@@ -8,13 +8,14 @@
 
 namespace svs::datalink {
 
-namespace {
-
 // Field order = chunk order in sim/flightgear/svs.xml.
-constexpr std::array<const char*, kFlightGearFieldCount> kNames{
+const std::array<std::string_view, kFlightGearFieldCount> kFlightGearFieldNames{
     "latitude", "longitude", "altitude_ft", "agl_ft", "pitch", "roll", "heading_true",
-    "ias_kt", "vertical_speed_fpm", "ground_speed_kt", "track", "alpha", "sideslip"};
+    "ias_kt", "vertical_speed_fpm", "ground_speed_kt", "track", "alpha", "sideslip",
+    "tas_kt", "baro_hpa"};
 
+namespace {
+std::string field(std::size_t n) { return std::string(kFlightGearFieldNames[n]); }
 }  // namespace
 
 Decoded<FlightGearData> flightgear_decode(std::span<const std::uint8_t> d) {
@@ -38,9 +39,9 @@ Decoded<FlightGearData> flightgear_decode(std::span<const std::uint8_t> d) {
     double x = 0.0;
     const auto r = std::from_chars(b, comma, x);
     if (r.ec != std::errc() || r.ptr != comma || b == comma) {
-      return decode_failure(DecodeError::kBadText, std::string("flightgear: field ") + kNames[n] + " is not a number");
+      return decode_failure(DecodeError::kBadText, "flightgear: field " + field(n) + " is not a number");
     }
-    if (!std::isfinite(x)) return decode_failure(DecodeError::kNonFinite, std::string("flightgear: field ") + kNames[n] + " is not finite");
+    if (!std::isfinite(x)) return decode_failure(DecodeError::kNonFinite, "flightgear: field " + field(n) + " is not finite");
     v[n++] = x;
     if (comma == last) break;
     p = comma + 1;
@@ -48,15 +49,15 @@ Decoded<FlightGearData> flightgear_decode(std::span<const std::uint8_t> d) {
   if (n != kFlightGearFieldCount) {
     return decode_failure(DecodeError::kBadText, "flightgear: " + std::to_string(n) + " fields, need " + std::to_string(kFlightGearFieldCount));
   }
-  FlightGearData f{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11], v[12]};
+  FlightGearData f{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13], v[14]};
   return f;
 }
 
 std::string flightgear_encode(const FlightGearData& f) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%.7f,%.7f,%.1f,%.1f,%.3f,%.3f,%.3f,%.1f,%.1f,%.1f,%.3f,%.3f,%.3f\n", f.lat_deg,
-                f.lon_deg, f.alt_ft_msl, f.agl_ft, f.pitch_deg, f.roll_deg, f.heading_true_deg, f.ias_kt,
-                f.vertical_speed_fpm, f.ground_speed_kt, f.track_deg, f.aoa_deg, f.sideslip_deg);
+  std::snprintf(buf, sizeof buf, "%.8f,%.8f,%.2f,%.1f,%.3f,%.3f,%.3f,%.1f,%.1f,%.1f,%.3f,%.3f,%.3f,%.1f,%.2f\n",
+                f.lat_deg, f.lon_deg, f.alt_ft_msl, f.agl_ft, f.pitch_deg, f.roll_deg, f.heading_true_deg, f.ias_kt,
+                f.vertical_speed_fpm, f.ground_speed_kt, f.track_deg, f.aoa_deg, f.sideslip_deg, f.tas_kt, f.baro_hpa);
   return buf;
 }
 

@@ -6,6 +6,7 @@
 #include "svs/datalink/canfix.h"
 #include "svs/datalink/fisb.h"
 #include "svs/datalink/flightgear.h"
+#include "svs/datalink/flightgear_native.h"
 #include "svs/datalink/gdl90.h"
 #include "svs/datalink/xplane.h"
 
@@ -25,6 +26,14 @@ struct Batch {
     if (v) add(id, *v, q);
   }
   void add_or_invalid(ValueId id, const std::optional<double>& v) { add(id, v.value_or(0.0), v ? Quality::kValid : Quality::kInvalid); }
+  // A simulator's height above ground as radio height: above the radio
+  // altimeter's range it is "no computed data" (invalid, held at the range's
+  // top), not a range error.
+  void add_height_above_ground(double agl_ft) {
+    const double top = value_info(ValueId::kRadioHeight).max;
+    if (agl_ft > top) add(ValueId::kRadioHeight, top, Quality::kInvalid);
+    else add(ValueId::kRadioHeight, agl_ft);
+  }
   std::span<Sample> span() { return {s.data(), n}; }
 };
 
@@ -43,15 +52,18 @@ const char* to_string(Protocol p) {
     case Protocol::kWeather: return "weather";
     case Protocol::kCanAerospace: return "canaerospace";
     case Protocol::kCanFix: return "canfix";
+    case Protocol::kFlightGearNative: return "fgfs-native";
   }
   return "unknown";
 }
 
 std::optional<Protocol> protocol_from_name(std::string_view name) {
   for (Protocol p : {Protocol::kGdl90, Protocol::kXPlane, Protocol::kFlightGear, Protocol::kWeather,
-                     Protocol::kCanAerospace, Protocol::kCanFix}) {
+                     Protocol::kCanAerospace, Protocol::kCanFix, Protocol::kFlightGearNative}) {
     if (name == to_string(p)) return p;
   }
+  if (name == "flightgear") return Protocol::kFlightGear;
+  if (name == "native-fdm") return Protocol::kFlightGearNative;
   return std::nullopt;
 }
 
@@ -60,6 +72,7 @@ std::uint16_t default_port(Protocol p) {
     case Protocol::kGdl90: return kGdl90DefaultPort;
     case Protocol::kXPlane: return kXPlaneDefaultPort;
     case Protocol::kFlightGear: return 5500;
+    case Protocol::kFlightGearNative: return kFlightGearNativeDefaultPort;
     case Protocol::kWeather: return kWeatherDefaultPort;
     default: return 0;
   }
@@ -112,29 +125,55 @@ void Ingest::datagram(std::span<const std::uint8_t> bytes, TimePoint rx) {
       publish_checked(b.span(), rx);
       return;
     }
-    case Protocol::kFlightGear: {
-      auto f = flightgear_decode(bytes);
-      if (!f) return fail(f.error().kind);
-      Batch b;
-      b.add(ValueId::kLatitude, f->lat_deg);
-      b.add(ValueId::kLongitude, f->lon_deg);
-      b.add(ValueId::kAltitudeMsl, f->alt_ft_msl);
-      b.add(ValueId::kRadioHeight, f->agl_ft);
-      b.add(ValueId::kPitch, f->pitch_deg);
-      b.add(ValueId::kRoll, f->roll_deg);
-      b.add(ValueId::kHeading, f->heading_true_deg);
-      b.add(ValueId::kIndicatedAirspeed, f->ias_kt);
-      b.add(ValueId::kVerticalSpeed, f->vertical_speed_fpm);
-      b.add(ValueId::kGroundSpeed, f->ground_speed_kt);
-      b.add(ValueId::kTrack, f->track_deg);
-      b.add(ValueId::kAngleOfAttack, f->aoa_deg);
-      b.add(ValueId::kSideslip, f->sideslip_deg);
-      publish_checked(b.span(), rx);
-      return;
-    }
+    case Protocol::kFlightGear: flightgear(bytes, rx); return;
+    case Protocol::kFlightGearNative: flightgear_native(bytes, rx); return;
     case Protocol::kCanAerospace:
     case Protocol::kCanFix: fail(DecodeError::kUnsupported); return;  // CAN protocol on a datagram source
   }
+}
+
+void Ingest::flightgear(std::span<const std::uint8_t> bytes, TimePoint rx) {
+  auto f = flightgear_decode(bytes);
+  if (!f) return fail(f.error().kind);
+  Batch b;
+  b.add(ValueId::kLatitude, f->lat_deg);
+  b.add(ValueId::kLongitude, f->lon_deg);
+  b.add(ValueId::kAltitudeMsl, f->alt_ft_msl);
+  b.add_height_above_ground(f->agl_ft);
+  b.add(ValueId::kPitch, f->pitch_deg);
+  b.add(ValueId::kRoll, f->roll_deg);
+  b.add(ValueId::kHeading, f->heading_true_deg);
+  b.add(ValueId::kIndicatedAirspeed, f->ias_kt);
+  b.add(ValueId::kTrueAirspeed, f->tas_kt);
+  b.add(ValueId::kVerticalSpeed, f->vertical_speed_fpm);
+  b.add(ValueId::kGroundSpeed, f->ground_speed_kt);
+  b.add(ValueId::kTrack, f->track_deg);
+  b.add(ValueId::kAngleOfAttack, f->aoa_deg);
+  b.add(ValueId::kSideslip, f->sideslip_deg);
+  b.add(ValueId::kBaroSetting, f->baro_hpa);
+  publish_checked(b.span(), rx);
+}
+
+void Ingest::flightgear_native(std::span<const std::uint8_t> bytes, TimePoint rx) {
+  auto n = flightgear_native_decode(bytes);
+  if (!n) return fail(n.error().kind);
+  const FlightGearNativeState s = flightgear_native_state(*n);
+  Batch b;
+  b.add(ValueId::kLatitude, s.lat_deg);
+  b.add(ValueId::kLongitude, s.lon_deg);
+  b.add(ValueId::kAltitudeMsl, s.alt_ft_msl);
+  if (s.agl_ft) b.add_height_above_ground(*s.agl_ft);
+  b.add(ValueId::kPitch, s.pitch_deg);
+  b.add(ValueId::kRoll, s.roll_deg);
+  b.add(ValueId::kHeading, s.heading_true_deg);
+  b.add(ValueId::kAngleOfAttack, s.aoa_deg);
+  b.add(ValueId::kSideslip, s.sideslip_deg);
+  b.add(ValueId::kIndicatedAirspeed, s.cas_kt);  // calibrated: the closest FGNetFDM has
+  b.add(ValueId::kTrueAirspeed, s.tas_kt);
+  b.add(ValueId::kGroundSpeed, s.ground_speed_kt);
+  b.add(ValueId::kTrack, s.track_deg);
+  b.add(ValueId::kVerticalSpeed, s.vertical_speed_fpm);
+  publish_checked(b.span(), rx);
 }
 
 void Ingest::gdl90(std::span<const std::uint8_t> bytes, TimePoint rx) {

@@ -130,7 +130,8 @@ int default_priority(Protocol p) {
     case Protocol::kCanAerospace:
     case Protocol::kCanFix: return 30;
     case Protocol::kXPlane:
-    case Protocol::kFlightGear: return 20;
+    case Protocol::kFlightGear:
+    case Protocol::kFlightGearNative: return 20;
     case Protocol::kGdl90: return 10;
     case Protocol::kWeather: return 0;
   }
@@ -463,7 +464,8 @@ double default_expected_period_s(Protocol p) {
   switch (p) {
     case Protocol::kGdl90: return 1.0;
     case Protocol::kXPlane: return 0.05;
-    case Protocol::kFlightGear: return 1.0 / 30.0;
+    case Protocol::kFlightGear:
+    case Protocol::kFlightGearNative: return 1.0 / 30.0;
     case Protocol::kWeather: return 5.0;
     case Protocol::kCanAerospace:
     case Protocol::kCanFix: return 0.0;

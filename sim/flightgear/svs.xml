@@ -1,11 +1,16 @@
 <?xml version="1.0"?>
 <!--
  SVS generic-protocol output for FlightGear (docs/protocols/flightgear.md).
- Install: copy into $FG_ROOT/Protocol/ (or pass the folder with --fg-root overlay), then
-   fgfs --generic=socket,out,30,127.0.0.1,5500,udp,svs
- One line per datagram, 13 comma-separated numbers; the order below is the
- order datalink/src/flightgear.cpp decodes. Vertical speed is sent in ft/min
- (the property is ft/s, scaled by <factor>).
+ Install: copy this file into the Protocol folder of FG_ROOT, then start
+ fgfs with the option generic=socket,out,30,127.0.0.1,5500,udp,svs
+ (see the docs page for the full command line).
+ One line per datagram, 15 comma-separated numbers; the order below is the
+ order datalink/src/flightgear.cpp decodes (a test checks both agree).
+ Position is sent as double (a float longitude is only good to about 1.5 m).
+ Vertical speed is sent in ft/min (the property is ft/s, scaled by factor);
+ the baro setting in hPa (the property is inHg, scaled by factor).
+ No double hyphen may appear inside an XML comment: write option names
+ without their leading dashes here.
 -->
 <PropertyList>
  <generic>
@@ -15,20 +20,20 @@
    <var_separator>,</var_separator>
    <chunk>
     <name>latitude</name>
-    <type>float</type>
-    <format>%.7f</format>
+    <type>double</type>
+    <format>%.8f</format>
     <node>/position/latitude-deg</node>
    </chunk>
    <chunk>
     <name>longitude</name>
-    <type>float</type>
-    <format>%.7f</format>
+    <type>double</type>
+    <format>%.8f</format>
     <node>/position/longitude-deg</node>
    </chunk>
    <chunk>
     <name>altitude_ft</name>
-    <type>float</type>
-    <format>%.1f</format>
+    <type>double</type>
+    <format>%.2f</format>
     <node>/position/altitude-ft</node>
    </chunk>
    <chunk>
@@ -91,6 +96,19 @@
     <type>float</type>
     <format>%.3f</format>
     <node>/orientation/side-slip-deg</node>
+   </chunk>
+   <chunk>
+    <name>tas_kt</name>
+    <type>float</type>
+    <format>%.1f</format>
+    <node>/instrumentation/airspeed-indicator/true-speed-kt</node>
+   </chunk>
+   <chunk>
+    <name>baro_hpa</name>
+    <type>float</type>
+    <format>%.2f</format>
+    <node>/instrumentation/altimeter/setting-inhg</node>
+    <factor>33.8638866667</factor>
    </chunk>
   </output>
  </generic>

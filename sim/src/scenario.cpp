@@ -210,7 +210,8 @@ bool protocol_carries(datalink::Protocol p, StreamGroup g) {
     case Protocol::kCanAerospace:
     case Protocol::kCanFix: return g == StreamGroup::kAttitude || g == StreamGroup::kAirData || g == StreamGroup::kGps;
     case Protocol::kXPlane:
-    case Protocol::kFlightGear: return g == StreamGroup::kAll;
+    case Protocol::kFlightGear:
+    case Protocol::kFlightGearNative: return g == StreamGroup::kAll;
     case Protocol::kGdl90: return g == StreamGroup::kHeartbeat || g == StreamGroup::kOwnship || g == StreamGroup::kAhrs;
     case Protocol::kWeather: return g == StreamGroup::kWeather;
   }
@@ -509,7 +510,7 @@ Result<Scenario> parse_scenario(std::string_view toml_text, const std::filesyste
     SVS_TRY(r.text(*t, "protocol", protocol, T));
     if (!protocol.empty()) {
       f.protocol = datalink::protocol_from_name(protocol);
-      if (!f.protocol) return r.range(*t, "protocol", T, "is not a protocol we send (gdl90, xplane, flightgear, weather, canaerospace, canfix)");
+      if (!f.protocol) return r.range(*t, "protocol", T, "is not a protocol we send (gdl90, xplane, fgfs, fgfs-native, weather, canaerospace, canfix)");
     }
     if (f.at_s < 0.0) return r.range(*t, "at_s", T, "must be >= 0");
     if (f.duration_s <= 0.0) return r.range(*t, "duration_s", T, "must be > 0");

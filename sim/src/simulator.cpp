@@ -7,6 +7,7 @@
 #include "svs/datalink/canaerospace.h"
 #include "svs/datalink/canfix.h"
 #include "svs/datalink/flightgear.h"
+#include "svs/datalink/flightgear_native.h"
 #include "svs/datalink/gdl90.h"
 #include "svs/datalink/weather.h"
 #include "svs/datalink/xplane.h"
@@ -284,8 +285,36 @@ void Simulator::emit(Stream& stream, double t, std::vector<Outgoing>& out) {
       d.track_deg = s.track_deg;
       d.aoa_deg = s.aoa_deg;
       d.sideslip_deg = s.sideslip_deg;
+      d.tas_kt = s.tas_kt;
+      d.baro_hpa = s.baro_hpa;
       const std::string line = datalink::flightgear_encode(d);
       push_udp(std::vector<std::uint8_t>(line.begin(), line.end()));
+      return;
+    }
+    case Protocol::kFlightGearNative: {
+      // FGNetFDM cannot flag a value either (only AGL has an "unknown" marker).
+      if (att_fail || hdg_fail || alt_fail || gps_stale) {
+        ++counters_.suppressed;
+        return;
+      }
+      datalink::FlightGearNativeState n;
+      n.lat_deg = s.position.lat_deg;
+      n.lon_deg = s.position.lon_deg;
+      n.alt_ft_msl = s.position.altitude_ft_msl;
+      n.agl_ft = s.radio_height_ft;
+      n.pitch_deg = s.pitch_deg;
+      n.roll_deg = s.roll_deg;
+      n.heading_true_deg = s.heading_deg;
+      n.aoa_deg = s.aoa_deg;
+      n.sideslip_deg = s.sideslip_deg;
+      n.cas_kt = s.ias_kt;
+      n.tas_kt = s.tas_kt;
+      n.ground_speed_kt = s.ground_speed_kt;
+      n.track_deg = s.track_deg;
+      n.vertical_speed_fpm = s.vs_fpm;
+      datalink::FlightGearNativeData d = datalink::flightgear_native_from_state(n);
+      d.cur_time = static_cast<std::uint32_t>(std::fmod(t, 86400.0));
+      push_udp(datalink::flightgear_native_encode(d));
       return;
     }
     case Protocol::kGdl90: {

@@ -1,6 +1,6 @@
 find_package(ZLIB REQUIRED)
 svs_add_test(test_datalink
-  SOURCES test_state_store.cpp test_gdl90.cpp test_can_codecs.cpp test_sim_codecs.cpp test_weather.cpp
+  SOURCES test_state_store.cpp test_gdl90.cpp test_can_codecs.cpp test_sim_codecs.cpp test_flightgear_native.cpp test_weather.cpp
           test_fisb.cpp test_candump.cpp test_ingest.cpp test_udp.cpp
   LIBS svs::datalink ZLIB::ZLIB
   LABELS datalink)
@@ -15,3 +15,16 @@ add_test(NAME Svs.MonitorDecodesCanAerospaceCandumpLog
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/monitor_candump.sh $<TARGET_FILE:svs>)
 set_tests_properties(Svs.MonitorShowsXPlaneStateFromLoopbackUdp Svs.MonitorDecodesCanAerospaceCandumpLog
   PROPERTIES LABELS "cli;datalink" PASS_REGULAR_EXPRESSION "monitor_(udp|candump): ok")
+
+# sim/flightgear/svs.xml through a real XML parser (python3's expat; SimGear's
+# property-list reader is expat too): FlightGear 2020.3 refused the file when a
+# comment held "--". The chunk names and order are checked by
+# FlightGear.ShippedProtocolFileDeclaresTheDecodedFieldsInOrder in test_datalink.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME FlightGear.ProtocolFileIsWellFormedXml
+    COMMAND ${Python3_EXECUTABLE} -c
+      "import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); c = r.findall('generic/output/chunk'); assert r.tag == 'PropertyList' and len(c) == 15, (r.tag, len(c)); print('svs.xml ok:', len(c), 'chunks')"
+      ${CMAKE_SOURCE_DIR}/sim/flightgear/svs.xml)
+  set_tests_properties(FlightGear.ProtocolFileIsWellFormedXml PROPERTIES LABELS datalink PASS_REGULAR_EXPRESSION "svs.xml ok")
+endif()

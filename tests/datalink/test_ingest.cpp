@@ -72,6 +72,7 @@ TEST(Ingest, RangeCheckMarksValueInvalidAndCountsIt) {
   Ingest in(store, Protocol::kFlightGear, src);
   FlightGearData f{};
   f.lat_deg = 22;
+  f.baro_hpa = 1013.25;
   f.pitch_deg = 95;  // beyond +-90
   const std::string line = flightgear_encode(f);
   in.datagram({reinterpret_cast<const std::uint8_t*>(line.data()), line.size()}, Clock::now());
@@ -79,6 +80,29 @@ TEST(Ingest, RangeCheckMarksValueInvalidAndCountsIt) {
   EXPECT_EQ(s[ValueId::kPitch].quality, Quality::kInvalid);
   EXPECT_EQ(s[ValueId::kLatitude].quality, Quality::kValid);
   EXPECT_EQ(errors_of(s, src, DecodeError::kOutOfRange), 1u);
+}
+
+TEST(Ingest, FlightGearPublishesTrueAirspeedAndBaroSetting) {
+  StateStore store;
+  const SourceId src = store.add_source({"fgfs", 0, 0.0});
+  Ingest in(store, Protocol::kFlightGear, src);
+  FlightGearData f{};
+  f.lat_deg = 22;
+  f.lon_deg = -159.5;
+  f.agl_ft = 12000;  // above the radio altimeter's range: no computed data, not an error
+  f.ias_kt = 100;
+  f.tas_kt = 112.5;
+  f.baro_hpa = 1009.25;
+  const std::string line = flightgear_encode(f);
+  in.datagram({reinterpret_cast<const std::uint8_t*>(line.data()), line.size()}, Clock::now());
+  const auto s = store.snapshot(Clock::now());
+  EXPECT_EQ(s[ValueId::kTrueAirspeed].quality, Quality::kValid);
+  EXPECT_DOUBLE_EQ(s[ValueId::kTrueAirspeed].value, 112.5);
+  EXPECT_EQ(s[ValueId::kBaroSetting].quality, Quality::kValid);
+  EXPECT_DOUBLE_EQ(s[ValueId::kBaroSetting].value, 1009.25);
+  EXPECT_EQ(s[ValueId::kRadioHeight].quality, Quality::kInvalid);
+  EXPECT_EQ(errors_of(s, src, DecodeError::kOutOfRange), 0u);
+  EXPECT_EQ(s.sources[src].counters.decode_errors, 0u);
 }
 
 TEST(Ingest, CanAerospaceCountsMessageCodeGapsAndRepeats) {

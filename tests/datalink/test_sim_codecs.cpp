@@ -3,6 +3,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "svs/datalink/flightgear.h"
 #include "svs/datalink/xplane.h"
@@ -70,47 +71,105 @@ TEST(XPlane, RejectsMalformedPackets) {
 }
 
 TEST(FlightGear, DecodesALineOfTheShippedProtocol) {
-  auto f = flightgear_decode(bytes("22.1000000,-159.6000000,6000.0,5200.0,-2.500,15.000,87.000,110.0,520.0,121.0,88.500,3.100,0.400\n"));
+  auto f = flightgear_decode(bytes(
+      "22.10000000,-159.60000000,6000.00,5200.0,-2.500,15.000,87.000,110.0,520.0,121.0,88.500,3.100,0.400,118.5,1013.25\n"));
   ASSERT_TRUE(f.ok()) << f.error().detail;
   EXPECT_DOUBLE_EQ(f->lat_deg, 22.1);
   EXPECT_DOUBLE_EQ(f->lon_deg, -159.6);
   EXPECT_DOUBLE_EQ(f->alt_ft_msl, 6000.0);
   EXPECT_DOUBLE_EQ(f->roll_deg, 15.0);
   EXPECT_DOUBLE_EQ(f->sideslip_deg, 0.4);
+  EXPECT_DOUBLE_EQ(f->tas_kt, 118.5);
+  EXPECT_DOUBLE_EQ(f->baro_hpa, 1013.25);
 }
 
 TEST(FlightGear, RoundTripsTheEncoder) {
-  FlightGearData d{47.5, 8.5, 3000, 1500, 1, 2, 3, 100, -300, 105, 4, 5, 0.5};
+  FlightGearData d{47.5, 8.5, 3000, 1500, 1, 2, 3, 100, -300, 105, 4, 5, 0.5, 104, 1009.5};
   auto f = flightgear_decode(bytes(flightgear_encode(d)));
   ASSERT_TRUE(f.ok());
   EXPECT_DOUBLE_EQ(f->lat_deg, 47.5);
   EXPECT_DOUBLE_EQ(f->vertical_speed_fpm, -300.0);
+  EXPECT_DOUBLE_EQ(f->tas_kt, 104.0);
+  EXPECT_DOUBLE_EQ(f->baro_hpa, 1009.5);
+}
+
+TEST(FlightGear, PositionKeepsCentimetres) {
+  // svs.xml sends position as double with 8 decimals (1e-8 deg = 1.1 mm);
+  // the float it sent before was only good to ~1.5 m in longitude.
+  FlightGearData d{};
+  d.lat_deg = 22.0219876543;
+  d.lon_deg = -159.7854321987;
+  d.alt_ft_msl = 1234.5678;
+  auto f = flightgear_decode(bytes(flightgear_encode(d)));
+  ASSERT_TRUE(f.ok());
+  EXPECT_NEAR(f->lat_deg, d.lat_deg, 1e-8);
+  EXPECT_NEAR(f->lon_deg, d.lon_deg, 1e-8);
+  EXPECT_NEAR(f->alt_ft_msl, d.alt_ft_msl, 0.01);
 }
 
 TEST(FlightGear, RejectsMalformedLines) {
   EXPECT_EQ(flightgear_decode(bytes("")).error().kind, DecodeError::kTooShort);
   EXPECT_EQ(flightgear_decode(bytes("1,2,3\n")).error().kind, DecodeError::kBadText);
-  EXPECT_EQ(flightgear_decode(bytes("1,2,3,4,5,6,7,8,9,10,11,12,13,14\n")).error().kind, DecodeError::kBadText);
-  EXPECT_EQ(flightgear_decode(bytes("1,2,x,4,5,6,7,8,9,10,11,12,13\n")).error().kind, DecodeError::kBadText);
-  EXPECT_EQ(flightgear_decode(bytes("1,2,,4,5,6,7,8,9,10,11,12,13\n")).error().kind, DecodeError::kBadText);
-  EXPECT_EQ(flightgear_decode(bytes("1,2,nan,4,5,6,7,8,9,10,11,12,13\n")).error().kind, DecodeError::kNonFinite);
-  EXPECT_EQ(flightgear_decode(bytes("1,2,inf,4,5,6,7,8,9,10,11,12,13\n")).error().kind, DecodeError::kNonFinite);
+  // The old 13-field line (before TAS and baro were added) is refused, not misread.
+  EXPECT_EQ(flightgear_decode(bytes("1,2,3,4,5,6,7,8,9,10,11,12,13\n")).error().kind, DecodeError::kBadText);
+  EXPECT_EQ(flightgear_decode(bytes("1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16\n")).error().kind, DecodeError::kBadText);
+  EXPECT_EQ(flightgear_decode(bytes("1,2,x,4,5,6,7,8,9,10,11,12,13,14,15\n")).error().kind, DecodeError::kBadText);
+  EXPECT_EQ(flightgear_decode(bytes("1,2,,4,5,6,7,8,9,10,11,12,13,14,15\n")).error().kind, DecodeError::kBadText);
+  EXPECT_EQ(flightgear_decode(bytes("1,2,nan,4,5,6,7,8,9,10,11,12,13,14,15\n")).error().kind, DecodeError::kNonFinite);
+  EXPECT_EQ(flightgear_decode(bytes("1,2,3,4,5,6,7,8,9,10,11,12,13,14,inf\n")).error().kind, DecodeError::kNonFinite);
   EXPECT_EQ(flightgear_decode(bytes(std::string(2000, '1'))).error().kind, DecodeError::kTooLong);
 }
 
-TEST(FlightGear, ShippedProtocolFileDeclaresTheDecodedFieldsInOrder) {
-  // sim/flightgear/svs.xml and the decoder must agree on the chunk count.
-  const std::string path = std::string(SVS_SOURCE_DIR) + "/sim/flightgear/svs.xml";
-  FILE* f = std::fopen(path.c_str(), "r");
-  ASSERT_NE(f, nullptr) << path;
+namespace {
+std::string read_text(const std::string& path) {
   std::string text;
+  FILE* f = std::fopen(path.c_str(), "r");
+  if (!f) return text;
   char buf[4096];
   std::size_t n;
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
   std::fclose(f);
-  std::size_t chunks = 0;
-  for (std::size_t p = text.find("<chunk>"); p != std::string::npos; p = text.find("<chunk>", p + 1)) ++chunks;
-  EXPECT_EQ(chunks, kFlightGearFieldCount);
+  return text;
+}
+// The text of the first <tag>...</tag> in [from, to), or "" when absent.
+std::string element(const std::string& text, const std::string& tag, std::size_t from, std::size_t to) {
+  const std::string open = "<" + tag + ">", close = "</" + tag + ">";
+  const std::size_t b = text.find(open, from);
+  if (b == std::string::npos || b >= to) return "";
+  const std::size_t e = text.find(close, b);
+  if (e == std::string::npos || e > to) return "";
+  return text.substr(b + open.size(), e - b - open.size());
+}
+}  // namespace
+
+TEST(FlightGear, ShippedProtocolFileDeclaresTheDecodedFieldsInOrder) {
+  // sim/flightgear/svs.xml and the decoder must agree on every chunk's name and
+  // order. (ctest FlightGear.ProtocolFileIsWellFormedXml parses the same file
+  // with python3's expat, the parser family SimGear's property reader uses.)
+  const std::string path = std::string(SVS_SOURCE_DIR) + "/sim/flightgear/svs.xml";
+  const std::string text = read_text(path);
+  ASSERT_FALSE(text.empty()) << path;
+  std::vector<std::string> names, types;
+  for (std::size_t p = text.find("<chunk>"); p != std::string::npos; p = text.find("<chunk>", p + 1)) {
+    const std::size_t end = text.find("</chunk>", p);
+    ASSERT_NE(end, std::string::npos);
+    names.push_back(element(text, "name", p, end));
+    types.push_back(element(text, "type", p, end));
+    EXPECT_FALSE(element(text, "node", p, end).empty()) << names.back();
+  }
+  ASSERT_EQ(names.size(), kFlightGearFieldCount);
+  for (std::size_t i = 0; i < kFlightGearFieldCount; ++i) EXPECT_EQ(names[i], kFlightGearFieldNames[i]) << "chunk " << i;
+  // Position as double: a float longitude is only good to about 1.5 m.
+  EXPECT_EQ(types[0], "double");
+  EXPECT_EQ(types[1], "double");
+  EXPECT_EQ(types[2], "double");
   EXPECT_NE(text.find("<var_separator>,</var_separator>"), std::string::npos);
   EXPECT_NE(text.find("<line_separator>newline</line_separator>"), std::string::npos);
+  EXPECT_NE(text.find("<binary_mode>false</binary_mode>"), std::string::npos);
+  // XML forbids "--" inside a comment; FlightGear 2020.3 refused the file for it.
+  for (std::size_t c = text.find("<!--"); c != std::string::npos; c = text.find("<!--", c + 4)) {
+    const std::size_t e = text.find("-->", c + 4);
+    ASSERT_NE(e, std::string::npos);
+    EXPECT_EQ(text.substr(c + 4, e - c - 4).find("--"), std::string::npos) << "a comment contains --";
+  }
 }

@@ -1,26 +1,36 @@
 // svs/datalink/flightgear.h — FlightGear's generic protocol as defined by
-// sim/flightgear/svs.xml: one ASCII line per datagram, 13 comma-separated
+// sim/flightgear/svs.xml: one ASCII line per datagram, 15 comma-separated
 // numbers, newline-terminated:
 //   fgfs --generic=socket,out,30,127.0.0.1,PORT,udp,svs
+// (FlightGear's native FDM format, which needs no protocol file, is
+// svs/datalink/flightgear_native.h.)
 #pragma once
 
+#include <array>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "svs/datalink/decode.h"
 
 namespace svs::datalink {
 
-inline constexpr std::size_t kFlightGearFieldCount = 13;
+inline constexpr std::size_t kFlightGearFieldCount = 15;
+
+// The chunk names of sim/flightgear/svs.xml in the order they are decoded
+// (a test compares this with the file).
+extern const std::array<std::string_view, kFlightGearFieldCount> kFlightGearFieldNames;
 
 struct FlightGearData {
   double lat_deg = 0, lon_deg = 0, alt_ft_msl = 0, agl_ft = 0;
   double pitch_deg = 0, roll_deg = 0, heading_true_deg = 0;
   double ias_kt = 0, vertical_speed_fpm = 0, ground_speed_kt = 0, track_deg = 0;
   double aoa_deg = 0, sideslip_deg = 0;
+  double tas_kt = 0, baro_hpa = 0;
 };
 
 Decoded<FlightGearData> flightgear_decode(std::span<const std::uint8_t> datagram);
+// The line FlightGear sends for d, with svs.xml's formats.
 std::string flightgear_encode(const FlightGearData& d);
 
 }  // namespace svs::datalink

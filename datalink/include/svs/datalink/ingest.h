@@ -16,9 +16,14 @@
 
 namespace svs::datalink {
 
-enum class Protocol : std::uint8_t { kGdl90, kXPlane, kFlightGear, kWeather, kCanAerospace, kCanFix };
+// kFlightGear: the generic protocol with sim/flightgear/svs.xml ("fgfs", alias
+// "flightgear"); kFlightGearNative: FGNetFDM v24, FlightGear's --native-fdm and
+// JSBSim's FLIGHTGEAR output ("fgfs-native", alias "native-fdm").
+enum class Protocol : std::uint8_t { kGdl90, kXPlane, kFlightGear, kWeather, kCanAerospace, kCanFix, kFlightGearNative };
+inline constexpr std::size_t kProtocolCount = 7;
 
-const char* to_string(Protocol p);
+const char* to_string(Protocol p);  // the canonical name
+// The canonical name or an alias ("flightgear" = fgfs, "native-fdm" = fgfs-native).
 std::optional<Protocol> protocol_from_name(std::string_view name);
 inline bool is_can(Protocol p) { return p == Protocol::kCanAerospace || p == Protocol::kCanFix; }
 std::uint16_t default_port(Protocol p);  // 0 for CAN protocols
@@ -36,6 +41,8 @@ class Ingest {
  private:
   void gdl90(std::span<const std::uint8_t> bytes, TimePoint rx);
   void weather(std::span<const std::uint8_t> bytes, TimePoint rx);
+  void flightgear(std::span<const std::uint8_t> bytes, TimePoint rx);
+  void flightgear_native(std::span<const std::uint8_t> bytes, TimePoint rx);
   void publish_checked(std::span<Sample> samples, TimePoint rx);
   void fail(DecodeError kind);
 

@@ -41,7 +41,7 @@ struct Outgoing {
   bool is_can() const { return datalink::is_can(protocol); }
 };
 
-inline constexpr std::size_t kProtocolCount = 6;
+inline constexpr std::size_t kProtocolCount = datalink::kProtocolCount;
 
 struct SimCounters {
   std::array<std::uint64_t, kProtocolCount> messages{};  // by Protocol, garbage included

@@ -1,0 +1,162 @@
+#include "svs/datalink/flightgear_native.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "bytes.h"
+
+namespace svs::datalink {
+
+namespace {
+
+using detail::BeReader;
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kFtPerM = 1.0 / 0.3048;
+constexpr double kFpsPerKt = 1852.0 / 3600.0 / 0.3048;  // 1.68781 ft/s per knot
+
+// Byte offsets in FGNetFDM v24 (net_fdm.hxx; every member 4 or 8 bytes, the
+// doubles 8-aligned after version + padding).
+constexpr std::size_t kOffEngines = 120;  // num_engines, then eng_state[4] and 9 float[4] arrays
+constexpr std::size_t kOffTanks = 284;    // num_tanks, fuel_quantity[4]
+constexpr std::size_t kOffWheels = 304;   // num_wheels, wow[3], 3 float[3] arrays
+constexpr std::size_t kOffTime = 356;     // cur_time, warp, visibility, then 10 control-surface floats
+
+}  // namespace
+
+Decoded<FlightGearNativeData> flightgear_native_decode(std::span<const std::uint8_t> b) {
+  if (b.size() < kFgNetFdmSize) {
+    return decode_failure(DecodeError::kTooShort, "fgfs-native: " + std::to_string(b.size()) + " bytes, FGNetFDM v24 is " +
+                                                      std::to_string(kFgNetFdmSize));
+  }
+  if (b.size() > kFgNetFdmSize) {
+    return decode_failure(DecodeError::kTooLong, "fgfs-native: " + std::to_string(b.size()) + " bytes, FGNetFDM v24 is " +
+                                                     std::to_string(kFgNetFdmSize));
+  }
+  BeReader r(b);
+  const std::uint32_t version = r.u32();
+  if (version != kFgNetFdmVersion) {
+    std::string detail = "fgfs-native: version " + std::to_string(version) + ", need " + std::to_string(kFgNetFdmVersion);
+    if (detail::le32(b.data()) == kFgNetFdmVersion) detail += " (sent in host byte order, not network order)";
+    return decode_failure(DecodeError::kBadVersion, std::move(detail));
+  }
+  (void)r.u32();  // padding
+  FlightGearNativeData d;
+  d.longitude_rad = r.f64v();
+  d.latitude_rad = r.f64v();
+  d.altitude_m = r.f64v();
+  float* const floats[] = {&d.agl_m,        &d.phi_rad,        &d.theta_rad,      &d.psi_rad,     &d.alpha_rad,
+                           &d.beta_rad,     &d.phidot_rad_s,   &d.thetadot_rad_s, &d.psidot_rad_s, &d.vcas_kt,
+                           &d.climb_rate_fps, &d.v_north_fps,  &d.v_east_fps,     &d.v_down_fps,  &d.u_body_fps,
+                           &d.v_body_fps,   &d.w_body_fps,     &d.a_x_pilot,      &d.a_y_pilot,   &d.a_z_pilot,
+                           &d.stall_warning, &d.slip_deg};
+  static constexpr const char* kNames[] = {"agl",      "phi",      "theta",   "psi",     "alpha",     "beta",
+                                           "phidot",   "thetadot", "psidot",  "vcas",    "climb_rate", "v_north",
+                                           "v_east",   "v_down",   "v_wind_body_north", "v_wind_body_east",
+                                           "v_wind_body_down", "A_X_pilot", "A_Y_pilot", "A_Z_pilot", "stall_warning",
+                                           "slip_deg"};
+  static_assert(std::size(floats) == std::size(kNames));
+  if (!std::isfinite(d.longitude_rad) || !std::isfinite(d.latitude_rad) || !std::isfinite(d.altitude_m)) {
+    return decode_failure(DecodeError::kNonFinite, "fgfs-native: position is not finite");
+  }
+  for (std::size_t i = 0; i < std::size(floats); ++i) {
+    *floats[i] = r.f32v();
+    if (!std::isfinite(*floats[i])) {
+      return decode_failure(DecodeError::kNonFinite, std::string("fgfs-native: ") + kNames[i] + " is not finite");
+    }
+  }
+  if (std::abs(d.latitude_rad) > std::numbers::pi / 2 + 1e-9 || std::abs(d.longitude_rad) > 2 * std::numbers::pi) {
+    return decode_failure(DecodeError::kOutOfRange, "fgfs-native: latitude/longitude outside the radian range");
+  }
+  d.num_engines = detail::be32(&b[kOffEngines]);
+  d.num_tanks = detail::be32(&b[kOffTanks]);
+  d.num_wheels = detail::be32(&b[kOffWheels]);
+  if (d.num_engines > kFgNetFdmMaxEngines || d.num_tanks > kFgNetFdmMaxTanks || d.num_wheels > kFgNetFdmMaxWheels) {
+    return decode_failure(DecodeError::kOutOfRange, "fgfs-native: " + std::to_string(d.num_engines) + " engines, " +
+                                                        std::to_string(d.num_tanks) + " tanks, " +
+                                                        std::to_string(d.num_wheels) + " wheels (at most 4, 4, 3)");
+  }
+  d.cur_time = detail::be32(&b[kOffTime]);
+  d.warp = static_cast<std::int32_t>(detail::be32(&b[kOffTime + 4]));
+  d.visibility_m = detail::f32(detail::be32(&b[kOffTime + 8]));
+  if (!std::isfinite(d.visibility_m)) return decode_failure(DecodeError::kNonFinite, "fgfs-native: visibility is not finite");
+  return d;
+}
+
+std::vector<std::uint8_t> flightgear_native_encode(const FlightGearNativeData& d) {
+  std::vector<std::uint8_t> o;
+  o.reserve(kFgNetFdmSize);
+  detail::put_be32(o, kFgNetFdmVersion);
+  detail::put_be32(o, 0);  // padding
+  detail::put_f64_be(o, d.longitude_rad);
+  detail::put_f64_be(o, d.latitude_rad);
+  detail::put_f64_be(o, d.altitude_m);
+  for (float f : {d.agl_m, d.phi_rad, d.theta_rad, d.psi_rad, d.alpha_rad, d.beta_rad, d.phidot_rad_s, d.thetadot_rad_s,
+                  d.psidot_rad_s, d.vcas_kt, d.climb_rate_fps, d.v_north_fps, d.v_east_fps, d.v_down_fps, d.u_body_fps,
+                  d.v_body_fps, d.w_body_fps, d.a_x_pilot, d.a_y_pilot, d.a_z_pilot, d.stall_warning, d.slip_deg}) {
+    detail::put_f32_be(o, f);
+  }
+  o.resize(kFgNetFdmSize, 0);  // engines, tanks, gear, environment, surfaces: zero unless set below
+  const auto put_at = [&](std::size_t off, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) o[off + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(v >> (24 - 8 * i));
+  };
+  put_at(kOffEngines, d.num_engines);
+  put_at(kOffTanks, d.num_tanks);
+  put_at(kOffWheels, d.num_wheels);
+  put_at(kOffTime, d.cur_time);
+  put_at(kOffTime + 4, static_cast<std::uint32_t>(d.warp));
+  put_at(kOffTime + 8, std::bit_cast<std::uint32_t>(d.visibility_m));
+  return o;
+}
+
+FlightGearNativeState flightgear_native_state(const FlightGearNativeData& d) {
+  FlightGearNativeState s;
+  s.lat_deg = d.latitude_rad * kRadToDeg;
+  s.lon_deg = d.longitude_rad * kRadToDeg;
+  s.alt_ft_msl = d.altitude_m * kFtPerM;
+  if (d.agl_m > kFgNetFdmAglUnknownM) s.agl_ft = static_cast<double>(d.agl_m) * kFtPerM;
+  s.roll_deg = d.phi_rad * kRadToDeg;
+  s.pitch_deg = d.theta_rad * kRadToDeg;
+  s.heading_true_deg = d.psi_rad * kRadToDeg;
+  s.aoa_deg = d.alpha_rad * kRadToDeg;
+  s.sideslip_deg = d.beta_rad * kRadToDeg;
+  s.cas_kt = d.vcas_kt;
+  const double u = d.u_body_fps, v = d.v_body_fps, w = d.w_body_fps;
+  s.tas_kt = std::sqrt(u * u + v * v + w * w) / kFpsPerKt;
+  s.ground_speed_kt = std::hypot(static_cast<double>(d.v_north_fps), static_cast<double>(d.v_east_fps)) / kFpsPerKt;
+  if (s.ground_speed_kt >= 1.0) {
+    double t = std::atan2(static_cast<double>(d.v_east_fps), static_cast<double>(d.v_north_fps)) * kRadToDeg;
+    s.track_deg = t < 0 ? t + 360.0 : t;
+  }
+  s.vertical_speed_fpm = d.climb_rate_fps * 60.0;
+  return s;
+}
+
+FlightGearNativeData flightgear_native_from_state(const FlightGearNativeState& s) {
+  FlightGearNativeData d;
+  d.latitude_rad = s.lat_deg * kDegToRad;
+  d.longitude_rad = s.lon_deg * kDegToRad;
+  d.altitude_m = s.alt_ft_msl / kFtPerM;
+  d.agl_m = s.agl_ft ? static_cast<float>(*s.agl_ft / kFtPerM) : -9999.0f;
+  d.phi_rad = static_cast<float>(s.roll_deg * kDegToRad);
+  d.theta_rad = static_cast<float>(s.pitch_deg * kDegToRad);
+  d.psi_rad = static_cast<float>(s.heading_true_deg * kDegToRad);
+  d.alpha_rad = static_cast<float>(s.aoa_deg * kDegToRad);
+  d.beta_rad = static_cast<float>(s.sideslip_deg * kDegToRad);
+  d.vcas_kt = static_cast<float>(s.cas_kt);
+  d.climb_rate_fps = static_cast<float>(s.vertical_speed_fpm / 60.0);
+  const double tas = s.tas_kt * kFpsPerKt;
+  d.u_body_fps = static_cast<float>(tas * std::cos(s.aoa_deg * kDegToRad) * std::cos(s.sideslip_deg * kDegToRad));
+  d.v_body_fps = static_cast<float>(tas * std::sin(s.sideslip_deg * kDegToRad));
+  d.w_body_fps = static_cast<float>(tas * std::sin(s.aoa_deg * kDegToRad) * std::cos(s.sideslip_deg * kDegToRad));
+  const double gs = s.ground_speed_kt * kFpsPerKt;
+  const double trk = s.track_deg.value_or(s.heading_true_deg) * kDegToRad;
+  d.v_north_fps = static_cast<float>(gs * std::cos(trk));
+  d.v_east_fps = static_cast<float>(gs * std::sin(trk));
+  d.v_down_fps = static_cast<float>(-s.vertical_speed_fpm / 60.0);
+  return d;
+}
+
+}  // namespace svs::datalink
