@@ -167,9 +167,12 @@ void Ingest::flightgear_native(std::span<const std::uint8_t> bytes, TimePoint rx
   b.add(ValueId::kRoll, s.roll_deg);
   b.add(ValueId::kHeading, s.heading_true_deg);
   b.add(ValueId::kAngleOfAttack, s.aoa_deg);
-  b.add(ValueId::kSideslip, s.sideslip_deg);
+  // Not published, measured against FlightGear 2020.3's own properties
+  // (docs/protocols/flightgear-native.md): it sends beta = 0 (sideslip -1.5 deg
+  // in the properties) and fills the air-mass-relative body velocities with
+  // ground-relative ones, so their magnitude is off TAS by the wind.
+  //   b.add(ValueId::kSideslip, ...); b.add(ValueId::kTrueAirspeed, ...);
   b.add(ValueId::kIndicatedAirspeed, s.cas_kt);  // calibrated: the closest FGNetFDM has
-  b.add(ValueId::kTrueAirspeed, s.tas_kt);
   b.add(ValueId::kGroundSpeed, s.ground_speed_kt);
   b.add(ValueId::kTrack, s.track_deg);
   b.add(ValueId::kVerticalSpeed, s.vertical_speed_fpm);

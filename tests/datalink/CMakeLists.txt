@@ -28,3 +28,8 @@ if(Python3_Interpreter_FOUND)
       ${CMAKE_SOURCE_DIR}/sim/flightgear/svs.xml)
   set_tests_properties(FlightGear.ProtocolFileIsWellFormedXml PROPERTIES LABELS datalink PASS_REGULAR_EXPRESSION "svs.xml ok")
 endif()
+
+# Decodes a capture of real FlightGear datagrams for scripts/flightgear-e2e.sh
+# (opt-in, SVS_FLIGHTGEAR=1); built only when asked for.
+add_executable(flightgear_capture_decode EXCLUDE_FROM_ALL flightgear/capture_decode.cpp)
+target_link_libraries(flightgear_capture_decode PRIVATE svs::datalink svs_warnings)

@@ -3,11 +3,15 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <string>
 #include <limits>
 #include <numbers>
 #include <vector>
 
+#include "svs/datalink/flightgear.h"
 #include "svs/datalink/flightgear_native.h"
 #include "svs/datalink/ingest.h"
 
@@ -192,7 +196,10 @@ TEST(FlightGearNative, IngestPublishesAndCountsErrors) {
   EXPECT_NEAR(s[ValueId::kLatitude].value, 21.98, 1e-9);
   EXPECT_NEAR(s[ValueId::kLongitude].value, -159.34, 1e-9);
   EXPECT_NEAR(s[ValueId::kHeading].value, 270.0, 1e-4);
-  EXPECT_NEAR(s[ValueId::kTrueAirspeed].value, 100.0, 1e-3);
+  // FlightGear sends beta = 0 and ground-relative "air-mass" velocities: not published.
+  EXPECT_EQ(s[ValueId::kTrueAirspeed].quality, Quality::kNeverReceived);
+  EXPECT_EQ(s[ValueId::kSideslip].quality, Quality::kNeverReceived);
+  EXPECT_NEAR(s[ValueId::kAngleOfAttack].value, 4.0, 1e-5);
   EXPECT_NEAR(s[ValueId::kIndicatedAirspeed].value, 95.0, 1e-9);
   EXPECT_NEAR(s[ValueId::kVerticalSpeed].value, -480.0, 1e-3);
   EXPECT_NEAR(s[ValueId::kRadioHeight].value, 984.25, 0.01);
@@ -221,4 +228,71 @@ TEST(FlightGearNative, HighAboveGroundRadioHeightIsNoDataNotAnError) {
   EXPECT_EQ(s[ValueId::kRadioHeight].quality, Quality::kInvalid);
   EXPECT_EQ(errors_of(s, src, DecodeError::kOutOfRange), 0u);
   EXPECT_EQ(s[ValueId::kLatitude].quality, Quality::kValid);
+}
+
+namespace {
+// "WALL_TIME PROTOCOL HEX" lines of tests/datalink/data/flightgear-2020.3-frozen.cap.
+std::vector<std::uint8_t> captured(const std::string& protocol) {
+  const std::string path = std::string(SVS_SOURCE_DIR) + "/tests/datalink/data/flightgear-2020.3-frozen.cap";
+  FILE* f = std::fopen(path.c_str(), "r");
+  if (!f) return {};
+  std::vector<std::uint8_t> out;
+  char t[64], p[32];
+  static char hex[4096];
+  char line[5000];
+  while (std::fgets(line, sizeof line, f)) {
+    if (line[0] == '#') continue;
+    if (std::sscanf(line, "%63s %31s %4095s", t, p, hex) == 3 && protocol == p) {
+      for (std::size_t i = 0; hex[i] && hex[i + 1]; i += 2) {
+        const char b[3] = {hex[i], hex[i + 1], 0};
+        out.push_back(static_cast<std::uint8_t>(std::strtoul(b, nullptr, 16)));
+      }
+      break;
+    }
+  }
+  std::fclose(f);
+  return out;
+}
+}  // namespace
+
+// Real datagrams from FlightGear 2020.3.16 (scripts/flightgear-e2e.sh, sim
+// frozen) against FlightGear's own property values at that moment
+// (tests/datalink/data/flightgear-2020.3-frozen.props).
+TEST(FlightGearReal, NativeDatagramMatchesFlightGearsProperties) {
+  const auto b = captured("fgfs-native");
+  ASSERT_EQ(b.size(), kFgNetFdmSize);
+  auto d = flightgear_native_decode(b);
+  ASSERT_TRUE(d.ok()) << d.error().detail;
+  const auto s = flightgear_native_state(*d);
+  EXPECT_NEAR(s.lat_deg, 21.97428339, 2e-6);  // the FDM's position, ~0.1 m from /position/*
+  EXPECT_NEAR(s.lon_deg, -159.3392618, 2e-6);
+  EXPECT_NEAR(s.alt_ft_msl, 3001.697022, 1e-3);
+  ASSERT_TRUE(s.agl_ft.has_value());
+  EXPECT_NEAR(*s.agl_ft, 2884.658152, 1e-2);
+  EXPECT_NEAR(s.pitch_deg, -3.161987541, 1e-5);
+  EXPECT_NEAR(s.roll_deg, -23.27363328, 1e-5);
+  EXPECT_NEAR(s.heading_true_deg, 24.7276005, 1e-5);
+  EXPECT_NEAR(s.aoa_deg, 0.5460100571, 1e-5);
+  EXPECT_NEAR(s.cas_kt, 72.4889225, 1e-4);
+  EXPECT_NEAR(s.ground_speed_kt, 75.23924938, 1e-3);
+  EXPECT_NEAR(s.vertical_speed_fpm, -9.520932995 * 60, 1e-2);
+  ASSERT_TRUE(s.track_deg.has_value());
+  EXPECT_NEAR(*s.track_deg, 31.09978204, 0.05);
+  EXPECT_EQ(s.sideslip_deg, 0.0);  // FlightGear sends beta = 0 (property: -1.515 deg)
+}
+
+TEST(FlightGearReal, GenericLineMatchesFlightGearsProperties) {
+  const auto b = captured("fgfs");
+  ASSERT_FALSE(b.empty());
+  auto f = flightgear_decode(b);
+  ASSERT_TRUE(f.ok()) << f.error().detail;
+  EXPECT_NEAR(f->lat_deg, 21.97428339, 1e-8);
+  EXPECT_NEAR(f->lon_deg, -159.3392618, 1e-7);
+  EXPECT_NEAR(f->alt_ft_msl, 3001.697022, 0.01);
+  EXPECT_NEAR(f->pitch_deg, -3.161987541, 1e-3);
+  EXPECT_NEAR(f->roll_deg, -23.27363328, 1e-3);
+  EXPECT_NEAR(f->heading_true_deg, 24.7276005, 1e-3);
+  EXPECT_NEAR(f->sideslip_deg, -1.515338706, 1e-3);
+  EXPECT_NEAR(f->tas_kt, 76.07711329, 0.05);
+  EXPECT_NEAR(f->baro_hpa, 1013.207481, 0.01);
 }

@@ -49,6 +49,9 @@ struct FlightGearNativeState {
   double lat_deg = 0, lon_deg = 0, alt_ft_msl = 0;
   std::optional<double> agl_ft;  // none when the sender marks it unknown
   double roll_deg = 0, pitch_deg = 0, heading_true_deg = 0, aoa_deg = 0, sideslip_deg = 0;
+  // tas_kt: |v_wind_body_*|. JSBSim fills those with air-mass-relative
+  // velocities; FlightGear 2020.3 with ground-relative ones (measured), so
+  // Ingest does not publish it, nor sideslip (FlightGear sends beta = 0).
   double cas_kt = 0, tas_kt = 0, ground_speed_kt = 0, vertical_speed_fpm = 0;
   std::optional<double> track_deg;  // none below 1 kt ground speed (no direction of travel)
 };
