@@ -241,9 +241,54 @@ def compare(a):
     return 0 if ok else 1
 
 
+# JSBSim CSV columns (its own values) per decoded native-FDM field.
+JSBSIM_TRUTH = {
+    "lat_deg": "position/lat-geod-deg", "lon_deg": "position/long-gc-deg", "alt_ft": "position/h-sl-ft",
+    "agl_ft": "position/h-agl-ft", "roll_deg": "attitude/phi-deg", "pitch_deg": "attitude/theta-deg",
+    "heading_deg": "attitude/psi-deg", "aoa_deg": "aero/alpha-deg", "sideslip_deg": "aero/beta-deg",
+    "cas_kt": "velocities/vc-kts", "tas_kt": "velocities/vtrue-kts", "vs_fpm": "velocities/h-dot-fps",
+}
+
+
+def compare_jsbsim(a):
+    import csv
+    rows = []
+    with open(a.truth) as f:
+        for r in csv.DictReader(f):
+            rows.append({k.strip().replace("/fdm/jsbsim/", ""): float(v) for k, v in r.items()})
+    decoded = [json.loads(l) for l in open(a.decoded)]
+    frames = [d for d in decoded if "t" in d and "error" not in d]
+    summary = [d for d in decoded if "summary" in d]
+    for s in summary:
+        print("jsbsim %s: %d messages decoded, %d errors %s, %d rows in JSBSim's own CSV" % (
+            s["summary"], s["messages"], s["decode_errors"], s["errors_by_kind"] or "", len(rows)))
+    worst = {}
+    for f in frames:
+        # The CSV row of the same step: the nearest state (the aircraft moves metres a step).
+        r = min(rows, key=lambda r: abs(r["position/lat-geod-deg"] - f["lat_deg"]) + abs(r["position/long-gc-deg"] - f["lon_deg"])
+                + abs(r["position/h-sl-ft"] - f["alt_ft"]) * 1e-6)
+        for k, col in JSBSIM_TRUTH.items():
+            if k not in f or col not in r:
+                continue
+            ref = r[col] * (60 if k == "vs_fpm" else 1)
+            e = f[k] - ref
+            if k in ANGLES:
+                e = (e + 180) % 360 - 180
+            if k == "lat_deg":
+                e *= 111320.0
+            if k == "lon_deg":
+                e *= 111320.0 * math.cos(math.radians(f["lat_deg"]))
+            worst[k] = max(worst.get(k, 0.0), abs(e))
+    print("jsbsim fgfs-native (%d datagrams): max |error| %s" % (len(frames), "; ".join(
+        "%s %.4g%s" % (k, v, " m" if k in ("lat_deg", "lon_deg") else "") for k, v in worst.items())))
+    ok = bool(frames) and all(s["decode_errors"] == 0 for s in summary) and worst.get("lat_deg", 1e9) < 1 and worst.get("lon_deg", 1e9) < 1
+    print("jsbsim-e2e: %s" % ("ok" if ok else "FAILED"))
+    return 0 if ok else 1
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("mode", choices=["fly", "jsbsim", "compare"])
+    ap.add_argument("mode", choices=["fly", "jsbsim", "compare", "compare-jsbsim"])
     ap.add_argument("--fgfs", default="/usr/games/fgfs")
     ap.add_argument("--fg-root", default="/usr/share/games/flightgear")
     ap.add_argument("--airport", default="PHLI")
@@ -259,12 +304,17 @@ def main():
     ap.add_argument("--decoded")
     ap.add_argument("--log")
     ap.add_argument("--jsbsim-cwd")
-    ap.add_argument("jsbsim_cmd", nargs="*")
-    a = ap.parse_args()
+    ap.add_argument("--truth")
+    argv = sys.argv[1:]
+    rest = argv.index("--") if "--" in argv else len(argv)
+    a = ap.parse_args(argv[:rest])
+    a.jsbsim_cmd = argv[rest + 1:]  # jsbsim: the command after "--"
     if a.mode == "fly":
         fly(a)
     elif a.mode == "jsbsim":
         jsbsim(a)
+    elif a.mode == "compare-jsbsim":
+        sys.exit(compare_jsbsim(a))
     else:
         sys.exit(compare(a))
 
