@@ -57,13 +57,26 @@ const char* to_string(Protocol p) {
   return "unknown";
 }
 
+namespace {
+constexpr ProtocolName kProtocolNames[] = {
+    {"gdl90", Protocol::kGdl90, false},
+    {"xplane", Protocol::kXPlane, false},
+    {"fgfs", Protocol::kFlightGear, false},
+    {"weather", Protocol::kWeather, false},
+    {"canaerospace", Protocol::kCanAerospace, false},
+    {"canfix", Protocol::kCanFix, false},
+    {"fgfs-native", Protocol::kFlightGearNative, false},
+    {"flightgear", Protocol::kFlightGear, true},
+    {"native-fdm", Protocol::kFlightGearNative, true},
+};
+}  // namespace
+
+std::span<const ProtocolName> protocol_names() { return kProtocolNames; }
+
 std::optional<Protocol> protocol_from_name(std::string_view name) {
-  for (Protocol p : {Protocol::kGdl90, Protocol::kXPlane, Protocol::kFlightGear, Protocol::kWeather,
-                     Protocol::kCanAerospace, Protocol::kCanFix, Protocol::kFlightGearNative}) {
-    if (name == to_string(p)) return p;
+  for (const ProtocolName& n : kProtocolNames) {
+    if (name == n.name) return n.protocol;
   }
-  if (name == "flightgear") return Protocol::kFlightGear;
-  if (name == "native-fdm") return Protocol::kFlightGearNative;
   return std::nullopt;
 }
 

@@ -182,6 +182,16 @@ TEST(FlightGearNative, ProtocolNamesAndPort) {
   EXPECT_EQ(default_port(Protocol::kFlightGearNative), 5501);
   EXPECT_EQ(default_port(Protocol::kFlightGear), 5500);
   EXPECT_FALSE(is_can(Protocol::kFlightGearNative));
+  // One table: every canonical name is to_string's, every entry round-trips.
+  std::size_t canonical = 0;
+  for (const ProtocolName& n : protocol_names()) {
+    EXPECT_EQ(protocol_from_name(n.name), n.protocol) << n.name;
+    if (!n.alias) {
+      EXPECT_EQ(n.name, to_string(n.protocol));
+      ++canonical;
+    }
+  }
+  EXPECT_EQ(canonical, kProtocolCount);
 }
 
 TEST(FlightGearNative, IngestPublishesAndCountsErrors) {

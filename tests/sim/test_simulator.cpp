@@ -164,6 +164,46 @@ TEST(Simulator, EverythingItSendsDecodesCleanly) {
   EXPECT_EQ(c.messages[static_cast<std::size_t>(Protocol::kGdl90)], 20u + 20u + 100u);  // heartbeat, ownship, AHRS
 }
 
+TEST(Simulator, SendsBothFlightGearFormatsThatDecodeToTheTruth) {
+  Scenario sc = default_scenario();
+  sc.datalink.streams = {{Protocol::kFlightGear, StreamGroup::kAll, 30.0}, {Protocol::kFlightGearNative, StreamGroup::kAll, 30.0}};
+  auto sim = Simulator::create(sc);
+  ASSERT_TRUE(sim);
+  const auto out = (*sim)->advance_to(10.0);
+  const AircraftState& truth = (*sim)->state();
+  for (Protocol p : {Protocol::kFlightGear, Protocol::kFlightGearNative}) {
+    Receiver rx(sc);
+    std::vector<Outgoing> mine;
+    for (const Outgoing& m : out) if (m.protocol == p) mine.push_back(m);
+    ASSERT_FALSE(mine.empty()) << datalink::to_string(p);
+    rx.feed(mine);
+    // The state when the last message was made (the simulator is deterministic;
+    // advance_to lands within one of its steps of that time, so the tolerances
+    // allow one 30 Hz period of motion: the codecs' own precision is checked in
+    // tests/datalink).
+    auto again = Simulator::create(sc);
+    ASSERT_TRUE(again);
+    (void)(*again)->advance_to(mine.back().t_s);
+    const AircraftState& at = (*again)->state();
+    EXPECT_EQ(rx.decode_errors(), 0u) << datalink::to_string(p);
+    const auto snap = rx.at(mine.back().t_s);
+    EXPECT_NEAR(snap[ValueId::kLatitude].value, at.position.lat_deg, 3e-5) << datalink::to_string(p);
+    EXPECT_NEAR(snap[ValueId::kLongitude].value, at.position.lon_deg, 3e-5) << datalink::to_string(p);
+    EXPECT_NEAR(snap[ValueId::kAltitudeMsl].value, at.position.altitude_ft_msl, 0.5) << datalink::to_string(p);
+    EXPECT_NEAR(snap[ValueId::kPitch].value, at.pitch_deg, 0.05) << datalink::to_string(p);
+    EXPECT_NEAR(snap[ValueId::kIndicatedAirspeed].value, at.ias_kt, 0.5) << datalink::to_string(p);
+    EXPECT_NEAR(snap[ValueId::kGroundSpeed].value, at.ground_speed_kt, 0.5) << datalink::to_string(p);
+    EXPECT_NEAR(snap[ValueId::kVerticalSpeed].value, at.vs_fpm, 10.0) << datalink::to_string(p);
+  }
+  Receiver rx(sc);
+  rx.feed(out);
+  const auto snap = rx.at(10.0);
+  EXPECT_NEAR(snap[ValueId::kBaroSetting].value, truth.baro_hpa, 0.005);  // generic only
+  EXPECT_NEAR(snap[ValueId::kTrueAirspeed].value, truth.tas_kt, 0.05);    // generic only
+  const auto& c = (*sim)->counters();
+  EXPECT_GE(c.messages[static_cast<std::size_t>(Protocol::kFlightGearNative)], 300u);  // 30 Hz for 10 s
+}
+
 TEST(Simulator, IsDeterministic) {
   const Scenario sc = default_scenario();
   auto a = Simulator::create(sc);
