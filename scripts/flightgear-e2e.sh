@@ -36,10 +36,17 @@ fail=0
 
 # --- FlightGear, both formats ---
 $SUDO install -m 0644 sim/flightgear/svs.xml "$FG_ROOT/Protocol/svs.xml"
-DISP=:${SVS_FG_DISPLAY:-93}
-Xvfb "$DISP" -screen 0 640x480x24 >"$OUT/xvfb.log" 2>&1 &
-XVFB=$!
-trap 'kill $XVFB 2>/dev/null || true' EXIT
+# Its own Xvfb on a free display (scripts/test.sh's is 90..99), nothing else drawn on it.
+XVFB=""
+trap '[[ -n $XVFB ]] && kill $XVFB 2>/dev/null || true' EXIT
+for n in $(seq 100 109); do
+  [[ -e /tmp/.X11-unix/X$n || -e /tmp/.X$n-lock ]] && continue
+  DISP=:$n
+  Xvfb "$DISP" -screen 0 640x480x24 -nolisten tcp >"$OUT/xvfb.log" 2>&1 &
+  XVFB=$!
+  break
+done
+[[ -n $XVFB ]] || { echo "flightgear-e2e: no free X display in :100..:109"; exit 1; }
 sleep 1
 if DISPLAY=$DISP python3 scripts/flightgear_e2e.py fly --fg-root "$FG_ROOT" --capture "$OUT/fgfs.cap" \
      --samples "$OUT/fgfs.samples" --log "$OUT/fgfs.log" --fly-s "${SVS_FG_FLY_S:-20}" --frozen-s 5; then
@@ -49,6 +56,7 @@ else
   echo "flightgear-e2e: FlightGear run failed (see $OUT/fgfs.log)"; fail=1
 fi
 kill $XVFB 2>/dev/null || true
+XVFB=""
 
 # --- JSBSim alone, native FDM ---
 J=$OUT/jsbsim
