@@ -3,6 +3,7 @@ pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
 pkg_check_modules(GPIOD REQUIRED IMPORTED_TARGET libgpiod)
 
 add_library(svs_datalink
+  src/protocol.cpp
   src/values.cpp
   src/state_store.cpp
   src/gdl90.cpp

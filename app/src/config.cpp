@@ -11,6 +11,8 @@
 
 #include <toml++/toml.h>
 
+#include "svs/datalink/protocol.h"
+
 namespace svs::app {
 
 // Moved from display/ with the program: the renderer's vocabulary unqualified.
@@ -198,6 +200,15 @@ ConfigField colour(std::string section, std::string key, std::string flag, std::
     return "[" + format_double(c[0]) + ", " + format_double(c[1]) + ", " + format_double(c[2]) + "]";
   };
   return f;
+}
+
+// Every name the datalink's protocol table accepts for UDP (can = false) or CAN endpoints.
+std::vector<std::string> protocol_names_for(bool can) {
+  std::vector<std::string> out;
+  for (const datalink::ProtocolName& n : datalink::protocol_names()) {
+    if (datalink::is_can(n.protocol) == can) out.emplace_back(n.name);
+  }
+  return out;
 }
 
 // [datalink] udp / can: "PROTO:WHERE" items with a known protocol and a non-empty WHERE.
@@ -393,9 +404,9 @@ void add_render_fields(std::vector<ConfigField>& f) {
                      [](auto& c) -> auto& { return c.render.volumetric.decay; }));
   // [datalink]
   f.push_back(endpoint_list("udp", "PROTO:PORT receive endpoints, e.g. [\"xplane:49003\", \"gdl90:4000\"] (svs run; empty = no datalink)",
-                            {"gdl90", "xplane", "fgfs", "flightgear", "weather"}, [](auto& c) -> auto& { return c.datalink.udp; }));
+                            protocol_names_for(false), [](auto& c) -> auto& { return c.datalink.udp; }));
   f.push_back(endpoint_list("can", "PROTO:IFACE SocketCAN endpoints, e.g. [\"canaerospace:can0\"]",
-                            {"canaerospace", "canfix"}, [](auto& c) -> auto& { return c.datalink.can; }));
+                            protocol_names_for(true), [](auto& c) -> auto& { return c.datalink.can; }));
   f.push_back(text("datalink", "bind", "bind", "local address of the UDP endpoints (:: = all IPv6 and IPv4)",
                    [](auto& c) -> auto& { return c.datalink.bind; }));
   // [discretes]

@@ -39,7 +39,7 @@ Result<std::vector<datalink::UdpEndpoint>> parse_udp_list(const std::vector<std:
       } else {
         const auto p = datalink::protocol_from_name(proto);
         if (!p || datalink::is_can(*p)) {
-          return make_error(ErrorCode::kConfig, "--udp: unknown protocol '" + proto + "' (gdl90, xplane, fgfs, weather)");
+          return make_error(ErrorCode::kConfig, "--udp: unknown protocol '" + proto + "' (" + datalink::protocol_name_list(false) + ")");
         }
         ep.protocol = *p;
       }
@@ -65,7 +65,7 @@ Result<datalink::CanEndpoint> parse_can(const std::string& item, bool allow_bare
   }
   const auto p = datalink::protocol_from_name(item.substr(0, colon));
   if (!p || !datalink::is_can(*p)) {
-    return make_error(ErrorCode::kConfig, "--can: unknown protocol '" + item.substr(0, colon) + "' (canaerospace, canfix)");
+    return make_error(ErrorCode::kConfig, "--can: unknown protocol '" + item.substr(0, colon) + "' (" + datalink::protocol_name_list(true) + ")");
   }
   ep.protocol = *p;
   ep.interface = item.substr(colon + 1);

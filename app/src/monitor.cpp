@@ -107,7 +107,7 @@ int run_monitor(const MonitorOptions& o) {
 void add_monitor_command(CLI::App& app) {
   auto o = std::make_shared<MonitorOptions>();
   CLI::App* cmd = app.add_subcommand("monitor", "receive datalink sources and print the state store as JSON lines");
-  cmd->add_option("--udp", o->udp, "PROTO:PORT[,PROTO:PORT...], PROTO one of gdl90, xplane, fgfs, weather");
+  cmd->add_option("--udp", o->udp, "PROTO:PORT[,PROTO:PORT...], PROTO one of " + datalink::protocol_name_list(false));
   cmd->add_option("--can", o->can, "PROTO:IFACE, PROTO canaerospace or canfix (repeatable)");
   cmd->add_option("--candump", o->candump, "PROTO:FILE: decode a candump log instead of (or besides) live sources");
   cmd->add_option("--bind", o->bind, "local address for --udp (default :: = all IPv6 and IPv4)");

@@ -44,53 +44,6 @@ double wrap360(double deg) {
 
 }  // namespace
 
-const char* to_string(Protocol p) {
-  switch (p) {
-    case Protocol::kGdl90: return "gdl90";
-    case Protocol::kXPlane: return "xplane";
-    case Protocol::kFlightGear: return "fgfs";
-    case Protocol::kWeather: return "weather";
-    case Protocol::kCanAerospace: return "canaerospace";
-    case Protocol::kCanFix: return "canfix";
-    case Protocol::kFlightGearNative: return "fgfs-native";
-  }
-  return "unknown";
-}
-
-namespace {
-constexpr ProtocolName kProtocolNames[] = {
-    {"gdl90", Protocol::kGdl90, false},
-    {"xplane", Protocol::kXPlane, false},
-    {"fgfs", Protocol::kFlightGear, false},
-    {"weather", Protocol::kWeather, false},
-    {"canaerospace", Protocol::kCanAerospace, false},
-    {"canfix", Protocol::kCanFix, false},
-    {"fgfs-native", Protocol::kFlightGearNative, false},
-    {"flightgear", Protocol::kFlightGear, true},
-    {"native-fdm", Protocol::kFlightGearNative, true},
-};
-}  // namespace
-
-std::span<const ProtocolName> protocol_names() { return kProtocolNames; }
-
-std::optional<Protocol> protocol_from_name(std::string_view name) {
-  for (const ProtocolName& n : kProtocolNames) {
-    if (name == n.name) return n.protocol;
-  }
-  return std::nullopt;
-}
-
-std::uint16_t default_port(Protocol p) {
-  switch (p) {
-    case Protocol::kGdl90: return kGdl90DefaultPort;
-    case Protocol::kXPlane: return kXPlaneDefaultPort;
-    case Protocol::kFlightGear: return 5500;
-    case Protocol::kFlightGearNative: return kFlightGearNativeDefaultPort;
-    case Protocol::kWeather: return kWeatherDefaultPort;
-    default: return 0;
-  }
-}
-
 Ingest::Ingest(StateStore& store, Protocol protocol, SourceId source)
     : store_(store), protocol_(protocol), source_(source) {
   if (protocol == Protocol::kCanAerospace) canas_sequence_ = std::make_unique<CanasSequence>();

@@ -177,7 +177,7 @@ void combine(Timed<T>& out, const ValueSnapshot& v, bool first) {
 
 }  // namespace
 
-StateSnapshot StateStore::snapshot(TimePoint now) const {
+StateSnapshot StateStore::snapshot(TimePoint now) {
   StateSnapshot s;
   s.taken_at = now;
   {

@@ -125,18 +125,6 @@ std::int64_t wall_now_us() {
 
 }  // namespace
 
-int default_priority(Protocol p) {
-  switch (p) {
-    case Protocol::kCanAerospace:
-    case Protocol::kCanFix: return 30;
-    case Protocol::kXPlane:
-    case Protocol::kFlightGear:
-    case Protocol::kFlightGearNative: return 20;
-    case Protocol::kGdl90: return 10;
-    case Protocol::kWeather: return 0;
-  }
-  return 0;
-}
 
 struct Datalink::Impl {
   struct Channel {
@@ -460,18 +448,6 @@ Status UdpSender::send(std::span<const std::uint8_t> bytes) {
   return {};
 }
 
-double default_expected_period_s(Protocol p) {
-  switch (p) {
-    case Protocol::kGdl90: return 1.0;
-    case Protocol::kXPlane: return 0.05;
-    case Protocol::kFlightGear:
-    case Protocol::kFlightGearNative: return 1.0 / 30.0;
-    case Protocol::kWeather: return 5.0;
-    case Protocol::kCanAerospace:
-    case Protocol::kCanFix: return 0.0;
-  }
-  return 0.0;
-}
 
 Result<CanSender> CanSender::open(const std::string& interface) {
   CanEndpoint ep;

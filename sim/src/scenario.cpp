@@ -432,7 +432,7 @@ Result<Scenario> parse_scenario(std::string_view toml_text, const std::filesyste
     SVS_TRY(r.text(*t, "protocol", protocol, T));
     if (!protocol.empty()) {
       f.protocol = datalink::protocol_from_name(protocol);
-      if (!f.protocol) return r.range(*t, "protocol", T, "is not a protocol we send (gdl90, xplane, fgfs, fgfs-native, weather, canaerospace, canfix)");
+      if (!f.protocol) return r.range(*t, "protocol", T, "is not a protocol we send (" + datalink::protocol_name_list(false) + ", " + datalink::protocol_name_list(true) + ")");
     }
     if (f.at_s < 0.0) return r.range(*t, "at_s", T, "must be >= 0");
     if (f.duration_s <= 0.0) return r.range(*t, "duration_s", T, "must be > 0");

@@ -11,31 +11,11 @@
 #include <string_view>
 
 #include "svs/datalink/canaerospace.h"
+#include "svs/datalink/protocol.h"
 #include "svs/datalink/state_store.h"
 #include "svs/datalink/weather.h"
 
 namespace svs::datalink {
-
-// kFlightGear: the generic protocol with sim/flightgear/svs.xml ("fgfs", alias
-// "flightgear"); kFlightGearNative: FGNetFDM v24, FlightGear's --native-fdm and
-// JSBSim's FLIGHTGEAR output ("fgfs-native", alias "native-fdm").
-enum class Protocol : std::uint8_t { kGdl90, kXPlane, kFlightGear, kWeather, kCanAerospace, kCanFix, kFlightGearNative };
-inline constexpr std::size_t kProtocolCount = 7;
-
-const char* to_string(Protocol p);  // the canonical name
-// The canonical name or an alias ("flightgear" = fgfs, "native-fdm" = fgfs-native).
-std::optional<Protocol> protocol_from_name(std::string_view name);
-
-// Every name protocol_from_name accepts, canonical names first in Protocol
-// order, then the aliases: the one table for --help texts and config checks.
-struct ProtocolName {
-  std::string_view name;
-  Protocol protocol;
-  bool alias;
-};
-std::span<const ProtocolName> protocol_names();
-inline bool is_can(Protocol p) { return p == Protocol::kCanAerospace || p == Protocol::kCanFix; }
-std::uint16_t default_port(Protocol p);  // 0 for CAN protocols
 
 class Ingest {
  public:

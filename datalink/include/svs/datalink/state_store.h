@@ -151,7 +151,8 @@ class StateStore {
   void count_drops(SourceId source, std::uint64_t n);
   void count_sequence(SourceId source, std::uint64_t gaps, std::uint64_t repeats);
 
-  StateSnapshot snapshot(TimePoint now) const;
+  // Not const: choosing a value's source records the choice (switch counts).
+  StateSnapshot snapshot(TimePoint now);
 
   double freshness_limit_s(ValueId id, SourceId source) const;
 
@@ -180,8 +181,8 @@ class StateStore {
   mutable std::mutex mutex_;
   std::vector<Source> sources_;
   std::array<std::array<Slot, kMaxSources>, kValueCount> slots_{};
-  mutable std::array<std::optional<SourceId>, kValueCount> last_choice_{};
-  mutable std::array<std::uint64_t, kValueCount> switches_{};
+  std::array<std::optional<SourceId>, kValueCount> last_choice_{};
+  std::array<std::uint64_t, kValueCount> switches_{};
   std::map<std::uint32_t, TrafficSlot> traffic_;
   std::shared_ptr<const WeatherGrid> weather_grid_;
   std::shared_ptr<const HazardSet> hazards_;

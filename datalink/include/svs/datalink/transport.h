@@ -39,13 +39,7 @@ struct CanEndpoint {
   std::optional<int> priority;
 };
 
-// CAN avionics buses over simulator/tablet links: CAN 30, simulators 20, GDL90 10.
-int default_priority(Protocol p);
-// A source's nominal update period where the protocol fixes it (the store's
-// freshness limit is twice this): GDL90 1 s (ownship report), X-Plane 0.05 s
-// (20 Hz data output), FlightGear 1/30 s (sim/flightgear/svs.xml), weather 5 s.
-// CAN: 0, each value's own period (values.h).
-double default_expected_period_s(Protocol p);
+// default_priority() and default_expected_period_s() are the protocol table's (svs/datalink/protocol.h).
 
 // One received datagram or frame, as the receive thread saw it.
 struct Packet {
