@@ -13,6 +13,7 @@ add_library(svs_app STATIC
   src/session.cpp
   src/frame_inputs.cpp
   src/frame_loop.cpp
+  src/stop_signal.cpp
   src/layers.cpp
   src/scenario_display.cpp
   src/report_images.cpp

@@ -18,6 +18,7 @@
 #include <spdlog/spdlog.h>
 
 #include "svs/app/frame_loop.h"
+#include "svs/app/stop_signal.h"
 #include "svs/app/report_images.h"
 #include "svs/app/scenario_display.h"
 #include "svs/app/scene.h"
@@ -191,7 +192,7 @@ Result<BenchRun> bench_one(const sim::Scenario& sc, const display::RenderProfile
   std::map<std::string, std::vector<double>> pass_ms, pass_gpu_ms;
   std::vector<std::string> pass_order, pass_gpu_order;
   Status failed;
-  for (std::uint64_t k = 0; !sender.done.load(); ++k) {
+  for (std::uint64_t k = 0; !sender.done.load() && stop_requested() == 0; ++k) {
     const TimePoint start = clock.begin_frame();
     Sample sample;
     sample.profiled = options.profile_every > 0 && k % static_cast<std::uint64_t>(options.profile_every) ==
@@ -441,6 +442,10 @@ int run_bench_command(const BenchArgs& a) {
   print_tables(*r, o);
   std::printf("\nsvs bench: %s, %s\n", r->machine.c_str(), r->gl.c_str());
   std::printf("svs bench: wrote %zu files to %s\n", r->written.size(), o.out_dir.c_str());
+  if (stop_requested() != 0) {
+    std::printf("svs bench: stopped by %s; the tables and bench.json cover what ran\n", stop_signal_name());
+    return stopped_exit_status();
+  }
   return 0;
 }
 
@@ -497,8 +502,10 @@ Result<BenchResult> run_bench(const BenchOptions& options) {
   auto report_font = symbology::Font::load(symbology::kDefaultFontPath, 14);
   if (!report_font) return report_font.error();
 
+  install_stop_handlers();
   for (const display::RenderProfile& profile : profiles) {
     for (const sim::Scenario& sc : scenarios) {
+      if (stop_requested() != 0) break;  // what ran so far is still reported
       std::printf("svs bench: %s, profile %s @ %.0f Hz, %dx%d, real time...\n", sc.name.c_str(), profile.name.c_str(),
                   profile.rate_hz, result.width_px, result.height_px);
       std::fflush(stdout);

@@ -16,6 +16,7 @@
 #include "svs/app/scene.h"
 #include "svs/app/session.h"
 #include "svs/app/frame_loop.h"
+#include "svs/app/stop_signal.h"
 #include "svs/datalink/discretes.h"
 #include "svs/datalink/state_store.h"
 #include "svs/display/camera.h"
@@ -248,7 +249,8 @@ int command_run(const app::Config& cfg) {
 
   std::optional<datalink::Position> previous_fix;
   double previous_fix_t_s = 0.0;
-  for (std::int64_t k = 0; k < cfg.run.frames; ++k) {
+  install_stop_handlers();
+  for (std::int64_t k = 0; k < cfg.run.frames && stop_requested() == 0; ++k) {
     const TimePoint start = clock.begin_frame();
     // The simulator stands in for the datalink here: it publishes into the
     // store, and the frame reads a snapshot, as decoded messages will.
@@ -367,12 +369,17 @@ int command_run(const app::Config& cfg) {
 
   const display::FrameSummary summary = clock.summary();
   std::printf("svs run: %s\n", display::format_summary(summary).c_str());
-  char numbers[256];
+  if (loop.frames_outside_terrain() > 0) {
+    std::printf("svs run: %llu frames outside the terrain database (TERRAIN UNAVAILABLE)\n",
+                static_cast<unsigned long long>(loop.frames_outside_terrain()));
+  }
+  char numbers[320];
   std::snprintf(numbers, sizeof numbers,
                 "\"width_px\": %lld, \"height_px\": %lld, \"triangles\": %zu, \"stride\": %d, \"remeshes\": %zu, "
-                "\"discrete_errors\": %zu, \"display_cautions\": %llu",
+                "\"frames_outside_terrain\": %llu, \"discrete_errors\": %zu, \"display_cautions\": %llu",
                 static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
-                scene->mesh.triangle_count(), scene->mesh.stride, loop.remeshes(), discrete_errors,
+                scene->mesh.triangle_count(), scene->mesh.stride, loop.remeshes(),
+                static_cast<unsigned long long>(loop.frames_outside_terrain()), discrete_errors,
                 static_cast<unsigned long long>(loop.health().cautions_raised()));
   std::string events = "[";
   for (const display::DegradeEvent& e : loop.degrade().events()) {
@@ -391,6 +398,11 @@ int command_run(const app::Config& cfg) {
   const std::string json_path = (std::filesystem::path(cfg.run.output_dir) / cfg.run.timing_json).string();
   if (Status s = display::write_timing_json(json_path, summary, clock.records(), context); !s) return fail(s.error());
   std::printf("svs run: timing written to %s\n", json_path.c_str());
+  if (stop_requested() != 0) {
+    std::printf("svs run: stopped by %s after %llu frames\n", stop_signal_name(),
+                static_cast<unsigned long long>(summary.frames));
+    return stopped_exit_status();
+  }
   return 0;
 }
 

@@ -18,9 +18,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
-
 }  // namespace
 
 Result<std::vector<datalink::UdpEndpoint>> parse_udp_list(const std::vector<std::string>& items, const std::string& bind,
@@ -73,11 +70,5 @@ Result<datalink::CanEndpoint> parse_can(const std::string& item, bool allow_bare
   return ep;
 }
 
-std::atomic<bool>& stop_requested() { return g_stop; }
-
-void install_stop_handlers() {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-}
 
 }  // namespace svs::app

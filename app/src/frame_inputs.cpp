@@ -55,7 +55,7 @@ std::optional<display::AircraftPose> pose_from(const datalink::StateSnapshot& sn
 void add_display_state(symbology::PfdState& s, const DisplayState& display) {
   s.declutter = display.declutter;
   s.display_degraded = display.display_degraded;
-  s.terrain_unavailable = display.coverage.gap;
+  s.terrain_unavailable = display.coverage.gap || display.outside_terrain;
   if (display.coverage.gap) {
     s.terrain_gap_px =
         symbology::Point{static_cast<float>(display.coverage.gap_x_px), static_cast<float>(display.coverage.gap_y_px)};

@@ -73,16 +73,34 @@ Status FrameLoop::warm_up(bool with_overlay, bool profiled_too) {
 }
 
 // Keeps the aircraft inside the inner half of the meshed window (grid terrain;
-// a pyramid's LOD follows the eye by itself).
-Status FrameLoop::keep_mesh_around_eye() {
-  if (scene_.uses_pyramid(cfg_) || glm::length(glm::dvec2(camera_.eye_enu() - mesh_centre_)) <= cfg_.terrain.radius_m / 2.0) {
-    return {};
+// a pyramid's LOD follows the eye by itself). Where the DEM does not reach the
+// aircraft is state, not an error: the last mesh stays, TERRAIN UNAVAILABLE is
+// shown, and the window is re-meshed as soon as the aircraft is back over the DEM
+// (tried again each time it has moved a quarter window since the last try).
+void FrameLoop::keep_mesh_around_eye() {
+  const glm::dvec3 eye = camera_.eye_enu();
+  if (scene_.uses_pyramid(cfg_) || glm::length(glm::dvec2(eye - mesh_centre_)) <= cfg_.terrain.radius_m / 2.0) {
+    state_.outside_terrain = false;
+    return;
   }
-  if (Status s = remesh(scene_, cfg_, camera_.pose().lat_deg, camera_.pose().lon_deg); !s) return s;
-  if (Status s = renderer_.set_terrain(scene_.mesh, *scene_.frame, &scene_.dem); !s) return s;
-  mesh_centre_ = camera_.eye_enu();
+  if (failed_remesh_at_ && glm::length(glm::dvec2(eye - *failed_remesh_at_)) <= cfg_.terrain.radius_m / 4.0) {
+    ++frames_outside_terrain_;
+    return;  // still where the last try found nothing
+  }
+  Status s = remesh(scene_, cfg_, camera_.pose().lat_deg, camera_.pose().lon_deg);
+  if (s) s = renderer_.set_terrain(scene_.mesh, *scene_.frame, &scene_.dem);
+  if (!s) {
+    if (!state_.outside_terrain) spdlog::warn("{}: terrain unavailable here: {}", options_.log_name, s.error().message);
+    state_.outside_terrain = true;
+    failed_remesh_at_ = eye;
+    ++frames_outside_terrain_;
+    return;
+  }
+  if (state_.outside_terrain) spdlog::warn("{}: terrain available again, re-meshed around the aircraft", options_.log_name);
+  state_.outside_terrain = false;
+  failed_remesh_at_.reset();
+  mesh_centre_ = eye;
   ++remeshes_;
-  return {};
 }
 
 Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const FrameOptions& frame) {
@@ -95,7 +113,9 @@ Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const 
     if (in.weather_grid || in.hazards) weather_ = {in.weather_grid, in.hazards};
   }
   if (in.pose) camera_.set_pose(*in.pose);
-  if (Status s = keep_mesh_around_eye(); !s) return s.error();
+  const bool was_outside = state_.outside_terrain;
+  keep_mesh_around_eye();
+  if (state_.outside_terrain != was_outside) add_display_state(out.inputs.pfd, state_);  // shown from this frame
   const symbology::Overlay overlay = pfd_overlay(camera_, in.pfd, font_);
   out.inputs_done = Clock::now();
   out.terrain_drawn = in.pose.has_value() && frame.svs_enabled;

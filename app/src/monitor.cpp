@@ -82,7 +82,7 @@ int run_monitor(const MonitorOptions& o) {
   const bool bounded = o.for_s > 0.0;
   const auto end = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.for_s));
   if (link || !o.candump.empty()) {
-    while (link && !stop_requested().load()) {
+    while (link && stop_requested() == 0) {
       const auto now = Clock::now();
       if (bounded && now >= end) break;
       if (now >= next) {

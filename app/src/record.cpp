@@ -86,7 +86,7 @@ int run_record(const RecordOptions& o) {
   }
   install_stop_handlers();
   const TimePoint t0 = Clock::now();
-  while (!stop_requested().load()) {
+  while (stop_requested() == 0) {
     if (o.for_s > 0.0 && seconds_between(t0, Clock::now()) >= o.for_s) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

@@ -14,6 +14,7 @@
 #include <spdlog/spdlog.h>
 
 #include "svs/app/frame_loop.h"
+#include "svs/app/stop_signal.h"
 #include "svs/app/report_images.h"
 #include "svs/app/scenario_display.h"
 #include "svs/app/scene.h"
@@ -208,7 +209,9 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   std::uint64_t sent_total = 0;
   std::vector<std::string> previous_failures;
   const bool show_progress = options.progress && ::isatty(STDERR_FILENO) == 1;
-  for (std::int64_t k = 0; k < frames; ++k) {
+  install_stop_handlers();
+  std::int64_t frames_done = 0;
+  for (std::int64_t k = 0; k < frames && stop_requested() == 0; ++k, ++frames_done) {
     const double t = static_cast<double>(k) * period_s;
     if (show_progress && (k % 15 == 0 || k + 1 == frames)) {
       std::fprintf(stderr, "\r  frame %lld of %lld, t = %.1f s of %.1f s ", static_cast<long long>(k + 1),
@@ -303,6 +306,13 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
     }
   }
   (*link)->stop();
+  if (stop_requested() != 0) {
+    // What ran is reported as such: the frames done, and a check failure naming the signal.
+    result.stopped_by = stop_signal_name();
+    result.check_failures.push_back("stopped by " + result.stopped_by + " after " + std::to_string(frames_done) + " of " +
+                                    std::to_string(frames) + " frames");
+    result.frames = frames_done;
+  }
 
   // Summary.
   result.p50_ms = display::percentile(result.frame_ms, 50.0);
@@ -355,7 +365,8 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   j += "  \"clock\": \"virtual\",\n";
   j += "  \"rate_hz\": " + json_number(rate_hz) + ",\n";
   j += "  \"duration_s\": " + json_number(duration) + ",\n";
-  j += "  \"frames\": " + std::to_string(frames) + ",\n";
+  j += "  \"frames\": " + std::to_string(result.frames) + ",\n";
+  if (!result.stopped_by.empty()) j += "  \"stopped_by\": " + display::json_string(result.stopped_by) + ",\n";
   j += "  \"width_px\": " + std::to_string(width) + ", \"height_px\": " + std::to_string(height) + ",\n";
   j += "  \"deadline_misses\": " + std::to_string(result.deadline_misses) + ",\n";
   j += "  \"frame_ms\": {\"p50\": " + json_number(result.p50_ms) + ", \"p99\": " + json_number(result.p99_ms) +
@@ -435,7 +446,7 @@ int command_replay(const ReplayOptions& options) {
   if (!options.out_dir.empty()) std::printf("  wrote %zu files to %s\n", r->written.size(), options.out_dir.c_str());
   if (!r->passed()) {
     for (const std::string& f : r->check_failures) std::fprintf(stderr, "svs replay: check failed: %s\n", f.c_str());
-    return 2;
+    return r->stopped_by.empty() ? 2 : stopped_exit_status();
   }
   std::printf("  checks passed: no missed slot, no unexplained decode error, latency within bound\n");
   return 0;

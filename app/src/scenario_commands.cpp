@@ -112,7 +112,7 @@ int run_sim_command(const SimArgs& a) {
     std::fflush(stdout);
     const TimePoint start = Clock::now();
     // Real time: advance in 2 ms steps and send what fell due, each at its time.
-    for (double t = 0.0; t <= (*simulator)->duration_s() && !stop_requested().load(); t += 0.002) {
+    for (double t = 0.0; t <= (*simulator)->duration_s() && stop_requested() == 0; t += 0.002) {
       for (const sim::Outgoing& m : (*simulator)->advance_to(t)) {
         std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(Duration(m.t_s / a.speed)));
         const Status s = m.is_can() ? can->send(m.frame) : udp.at(m.protocol).send(m.bytes);
@@ -123,7 +123,7 @@ int run_sim_command(const SimArgs& a) {
         }
       }
     }
-  } while (a.loop && !stop_requested().load());
+  } while (a.loop && stop_requested() == 0);
   std::printf("svs sim: sent %llu messages, %llu send errors\n", static_cast<unsigned long long>(sent),
               static_cast<unsigned long long>(errors));
   return errors > 0 ? 1 : 0;

@@ -1,3 +1,20 @@
 # The program's own logic: the configuration file and the interactive controls (no GL).
 svs_add_test(test_app SOURCES test_config.cpp test_interactive.cpp
   LIBS svs::app svs::display LABELS app)
+
+# The frame step through real GL (headless EGL) on a real DEM.
+svs_add_test(test_frame_loop SOURCES test_frame_loop.cpp
+  LIBS svs::app svs::display LABELS "app;gl")
+
+# SIGTERM / SIGINT end svs run and svs replay cleanly: the summary and the
+# timing file for what ran, exit 128 + the signal.
+set(svs_signal_dir ${CMAKE_CURRENT_BINARY_DIR}/signal)
+file(MAKE_DIRECTORY ${svs_signal_dir})
+add_test(NAME Svs.RunStoppedBySigtermWritesItsTiming
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_stop_signal.sh $<TARGET_FILE:svs> ${svs_signal_dir}/run TERM
+          run --frames 100000 --capture-every 0)
+add_test(NAME Svs.ReplayStoppedBySigintWritesItsStats
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_stop_signal.sh $<TARGET_FILE:svs> ${svs_signal_dir}/replay INT
+          replay default --size 160x120)
+set_tests_properties(Svs.RunStoppedBySigtermWritesItsTiming Svs.ReplayStoppedBySigintWritesItsStats
+  PROPERTIES LABELS cli TIMEOUT 120)

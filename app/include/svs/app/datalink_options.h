@@ -1,11 +1,10 @@
 // Shared by `svs monitor` and `svs record`: PROTO:PORT / PROTO:IFACE lists.
 #pragma once
 
-#include <atomic>
-#include <csignal>
 #include <string>
 #include <vector>
 
+#include "svs/app/stop_signal.h"  // SIGINT / SIGTERM end monitor, record and sim cleanly
 #include "svs/core/result.h"
 #include "svs/datalink/transport.h"
 
@@ -15,9 +14,5 @@ namespace svs::app {
 Result<std::vector<datalink::UdpEndpoint>> parse_udp_list(const std::vector<std::string>& items, const std::string& bind,
                                                           bool allow_bare);
 Result<datalink::CanEndpoint> parse_can(const std::string& item, bool allow_bare);
-
-// SIGINT/SIGTERM end the command cleanly.
-std::atomic<bool>& stop_requested();
-void install_stop_handlers();
 
 }  // namespace svs::app

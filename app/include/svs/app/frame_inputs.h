@@ -26,6 +26,7 @@ std::optional<display::AircraftPose> pose_from(const datalink::StateSnapshot& sn
 struct DisplayState {
   symbology::Declutter declutter = symbology::Declutter::kFull;
   display::TerrainCoverage coverage;  // the previous frame's: a gap shows one frame late
+  bool outside_terrain = false;       // the aircraft has left the terrain database (no mesh around it)
   bool display_degraded = false;      // DisplayHealth's caution
 };
 

@@ -89,10 +89,12 @@ class FrameLoop {
   const display::DisplayHealth& health() const { return health_; }
   const display::DegradePolicy& degrade() const { return policy_; }
   std::size_t remeshes() const { return remeshes_; }
+  // Frames the aircraft spent where the terrain database could not be meshed around it.
+  std::uint64_t frames_outside_terrain() const { return frames_outside_terrain_; }
 
  private:
   display::FrameView view(const symbology::Overlay* overlay, bool draw_terrain, bool profile) const;
-  Status keep_mesh_around_eye();
+  void keep_mesh_around_eye();
 
   Scene& scene_;
   const Config& cfg_;
@@ -106,7 +108,9 @@ class FrameLoop {
   sim::WeatherProducts weather_;
   std::vector<display::TrafficTarget> traffic_;
   glm::dvec3 mesh_centre_;
+  std::optional<glm::dvec3> failed_remesh_at_;  // where the last re-mesh found no terrain
   std::size_t remeshes_ = 0;
+  std::uint64_t frames_outside_terrain_ = 0;
 };
 
 // The [weather] file's products (none configured: empty). Errors name the file.

@@ -57,7 +57,8 @@ struct ReplayFrame {
 struct ReplayResult {
   std::string scenario;
   double rate_hz = 30.0;
-  std::int64_t frames = 0;
+  std::int64_t frames = 0;            // rendered (fewer than the scenario's when stopped by a signal)
+  std::string stopped_by;             // "SIGINT" / "SIGTERM" when a signal ended the replay early
   std::uint64_t deadline_misses = 0;  // slots whose inputs did not arrive in time (virtual clock)
   std::uint64_t over_budget = 0;      // frames whose wall-clock render time exceeded the period
   double p50_ms = 0.0, p99_ms = 0.0, max_ms = 0.0, mean_ms = 0.0;  // wall-clock render time
