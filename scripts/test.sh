@@ -41,3 +41,10 @@ if [[ " ${presets[*]} " == *" release "* ]]; then
 fi
 echo "== datalink: fuzzing (${SVS_FUZZ_SECONDS:-15} s per target)"
 bash tests/fuzz/fuzz.sh "${SVS_FUZZ_SECONDS:-15}"
+
+# Opt-in (installs Debian's FlightGear, about 1.8 GB): both FlightGear output
+# formats and JSBSim against the display's decoders (docs/protocols/flightgear.md).
+if [[ ${SVS_FLIGHTGEAR:-0} == 1 ]]; then
+  echo "== datalink: FlightGear and JSBSim end to end"
+  bash scripts/flightgear-e2e.sh release
+fi

@@ -8,19 +8,21 @@ using namespace svs::display;  // NOLINT(google-build-using-namespace)
 namespace {
 
 // Everything off but plain Lambert shading: the reference each entry adds to.
-RenderSettings plain(const RenderSettings& base) {
+RenderSettings plain(const RenderSettings& base) { return methods_off(base, /*ao_and_shadows=*/false); }
+
+}  // namespace
+
+RenderSettings methods_off(const RenderSettings& base, bool ao_and_shadows) {
   RenderSettings s = base;
   s.shading.enabled = true;
   s.shading.model = ShadingModel::kLambert;
-  s.shading.ambient_occlusion = false;
-  s.shading.shadows = false;
+  s.shading.ambient_occlusion = ao_and_shadows;
+  s.shading.shadows = ao_and_shadows;
   s.colouring.scheme = ColourScheme::kHypsometric;
-  switch_passes_off(s, {"weather"});  // every method off; weather has its own entries
+  switch_passes_off(s, {"weather"});  // weather has entries of its own
   s.order = post_pass_names();
   return s;
 }
-
-}  // namespace
 
 std::vector<GalleryEntry> gallery_entries(const AircraftPose& base_pose, const RenderSettings& base_settings) {
   std::vector<GalleryEntry> g;

@@ -6,7 +6,6 @@
 #include <numbers>
 
 #include "svs/app/gallery.h"
-#include "svs/display/pass_registry.h"
 #include "svs/terrain/geodesy.h"
 #include "svs/terrain/procedural.h"
 #include "svs/core/units.h"
@@ -20,15 +19,8 @@ namespace {
 // The base look of the layer entries: shaded terrain with AO, shadows and
 // aerial perspective, no lines, so only the layer under discussion stands out.
 RenderSettings layer_base(const RenderSettings& base) {
-  RenderSettings s = base;
-  s.shading.enabled = true;
-  s.shading.model = ShadingModel::kLambert;
-  s.shading.ambient_occlusion = true;
-  s.shading.shadows = true;
-  s.colouring.scheme = ColourScheme::kHypsometric;
-  switch_passes_off(s, {"weather"});  // every method off; weather has its own entries
+  RenderSettings s = methods_off(base, /*ao_and_shadows=*/true);
   s.aerial.enabled = true;
-  s.order = post_pass_names();
   s.trajectory = TrajectorySettings{};
   s.trajectory.enabled = true;
   s.trajectory.halo = false;

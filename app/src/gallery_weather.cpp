@@ -3,7 +3,6 @@
 // the lens and the legend. They need weather data: `svs gallery --weather
 // FILE` (docs/rendering.md "Weather" says how the pictures' file is made).
 #include "svs/app/gallery.h"
-#include "svs/display/pass_registry.h"
 
 namespace svs::app {
 
@@ -14,14 +13,7 @@ namespace {
 // Shaded terrain (AO, shadows), no lines, no haze, every weather layer off:
 // each entry switches on what it shows.
 RenderSettings weather_base(const RenderSettings& base) {
-  RenderSettings s = base;
-  s.shading.enabled = true;
-  s.shading.model = ShadingModel::kLambert;
-  s.shading.ambient_occlusion = true;
-  s.shading.shadows = true;
-  s.colouring.scheme = ColourScheme::kHypsometric;
-  switch_passes_off(s, {"weather"});  // every method off; weather has its own entries
-  s.order = post_pass_names();
+  RenderSettings s = methods_off(base, /*ao_and_shadows=*/true);
   s.weather = WeatherSettings{};
   s.weather.enabled = true;
   s.weather.intrinsic = false;

@@ -27,6 +27,11 @@ struct GalleryEntry {
 // a lower altitude for relative-altitude colouring).
 std::vector<GalleryEntry> gallery_entries(const display::AircraftPose& base_pose, const display::RenderSettings& base_settings);
 
+// The base every group of entries adds to: Lambert shading (with or without
+// the horizon-map AO and sun shadows), hypsometric colouring, every other
+// pass of the pass table off (weather left as base has it), the default order.
+display::RenderSettings methods_off(const display::RenderSettings& base, bool ao_and_shadows);
+
 // The geo-spatial layer entries (trajectory, runways, traffic): each brings
 // its layer data and the terrain it was made for — Kauai (the SRTM tile
 // N22W160 the gallery is rendered with) or the built-in procedural valley
