@@ -5,17 +5,13 @@
 #include <string>
 
 #include "bytes.h"
+#include "svs/core/units.h"
 
 namespace svs::datalink {
 
 namespace {
 
 using detail::BeReader;
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-constexpr double kFtPerM = 1.0 / 0.3048;
-constexpr double kFpsPerKt = 1852.0 / 3600.0 / 0.3048;  // 1.68781 ft/s per knot
 
 // Byte offsets in FGNetFDM v24 (net_fdm.hxx; every member 4 or 8 bytes, the
 // doubles 8-aligned after version + padding).
@@ -113,21 +109,21 @@ std::vector<std::uint8_t> flightgear_native_encode(const FlightGearNativeData& d
 
 FlightGearNativeState flightgear_native_state(const FlightGearNativeData& d) {
   FlightGearNativeState s;
-  s.lat_deg = d.latitude_rad * kRadToDeg;
-  s.lon_deg = d.longitude_rad * kRadToDeg;
-  s.alt_ft_msl = d.altitude_m * kFtPerM;
-  if (d.agl_m > kFgNetFdmAglUnknownM) s.agl_ft = static_cast<double>(d.agl_m) * kFtPerM;
-  s.roll_deg = d.phi_rad * kRadToDeg;
-  s.pitch_deg = d.theta_rad * kRadToDeg;
-  s.heading_true_deg = d.psi_rad * kRadToDeg;
-  s.aoa_deg = d.alpha_rad * kRadToDeg;
-  s.sideslip_deg = d.beta_rad * kRadToDeg;
+  s.lat_deg = d.latitude_rad * units::kRadToDeg;
+  s.lon_deg = d.longitude_rad * units::kRadToDeg;
+  s.alt_ft_msl = d.altitude_m * units::kMetresToFeet;
+  if (d.agl_m > kFgNetFdmAglUnknownM) s.agl_ft = static_cast<double>(d.agl_m) * units::kMetresToFeet;
+  s.roll_deg = d.phi_rad * units::kRadToDeg;
+  s.pitch_deg = d.theta_rad * units::kRadToDeg;
+  s.heading_true_deg = d.psi_rad * units::kRadToDeg;
+  s.aoa_deg = d.alpha_rad * units::kRadToDeg;
+  s.sideslip_deg = d.beta_rad * units::kRadToDeg;
   s.cas_kt = d.vcas_kt;
   const double u = d.u_body_fps, v = d.v_body_fps, w = d.w_body_fps;
-  s.tas_kt = std::sqrt(u * u + v * v + w * w) / kFpsPerKt;
-  s.ground_speed_kt = std::hypot(static_cast<double>(d.v_north_fps), static_cast<double>(d.v_east_fps)) / kFpsPerKt;
+  s.tas_kt = std::sqrt(u * u + v * v + w * w) / units::kFeetPerSecondPerKnot;
+  s.ground_speed_kt = std::hypot(static_cast<double>(d.v_north_fps), static_cast<double>(d.v_east_fps)) / units::kFeetPerSecondPerKnot;
   if (s.ground_speed_kt >= 1.0) {
-    double t = std::atan2(static_cast<double>(d.v_east_fps), static_cast<double>(d.v_north_fps)) * kRadToDeg;
+    double t = std::atan2(static_cast<double>(d.v_east_fps), static_cast<double>(d.v_north_fps)) * units::kRadToDeg;
     s.track_deg = t < 0 ? t + 360.0 : t;
   }
   s.vertical_speed_fpm = d.climb_rate_fps * 60.0;
@@ -136,23 +132,23 @@ FlightGearNativeState flightgear_native_state(const FlightGearNativeData& d) {
 
 FlightGearNativeData flightgear_native_from_state(const FlightGearNativeState& s) {
   FlightGearNativeData d;
-  d.latitude_rad = s.lat_deg * kDegToRad;
-  d.longitude_rad = s.lon_deg * kDegToRad;
-  d.altitude_m = s.alt_ft_msl / kFtPerM;
-  d.agl_m = s.agl_ft ? static_cast<float>(*s.agl_ft / kFtPerM) : -9999.0f;
-  d.phi_rad = static_cast<float>(s.roll_deg * kDegToRad);
-  d.theta_rad = static_cast<float>(s.pitch_deg * kDegToRad);
-  d.psi_rad = static_cast<float>(s.heading_true_deg * kDegToRad);
-  d.alpha_rad = static_cast<float>(s.aoa_deg * kDegToRad);
-  d.beta_rad = static_cast<float>(s.sideslip_deg * kDegToRad);
+  d.latitude_rad = s.lat_deg * units::kDeg;
+  d.longitude_rad = s.lon_deg * units::kDeg;
+  d.altitude_m = s.alt_ft_msl / units::kMetresToFeet;
+  d.agl_m = s.agl_ft ? static_cast<float>(*s.agl_ft / units::kMetresToFeet) : -9999.0f;
+  d.phi_rad = static_cast<float>(s.roll_deg * units::kDeg);
+  d.theta_rad = static_cast<float>(s.pitch_deg * units::kDeg);
+  d.psi_rad = static_cast<float>(s.heading_true_deg * units::kDeg);
+  d.alpha_rad = static_cast<float>(s.aoa_deg * units::kDeg);
+  d.beta_rad = static_cast<float>(s.sideslip_deg * units::kDeg);
   d.vcas_kt = static_cast<float>(s.cas_kt);
   d.climb_rate_fps = static_cast<float>(s.vertical_speed_fpm / 60.0);
-  const double tas = s.tas_kt * kFpsPerKt;
-  d.u_body_fps = static_cast<float>(tas * std::cos(s.aoa_deg * kDegToRad) * std::cos(s.sideslip_deg * kDegToRad));
-  d.v_body_fps = static_cast<float>(tas * std::sin(s.sideslip_deg * kDegToRad));
-  d.w_body_fps = static_cast<float>(tas * std::sin(s.aoa_deg * kDegToRad) * std::cos(s.sideslip_deg * kDegToRad));
-  const double gs = s.ground_speed_kt * kFpsPerKt;
-  const double trk = s.track_deg.value_or(s.heading_true_deg) * kDegToRad;
+  const double tas = s.tas_kt * units::kFeetPerSecondPerKnot;
+  d.u_body_fps = static_cast<float>(tas * std::cos(s.aoa_deg * units::kDeg) * std::cos(s.sideslip_deg * units::kDeg));
+  d.v_body_fps = static_cast<float>(tas * std::sin(s.sideslip_deg * units::kDeg));
+  d.w_body_fps = static_cast<float>(tas * std::sin(s.aoa_deg * units::kDeg) * std::cos(s.sideslip_deg * units::kDeg));
+  const double gs = s.ground_speed_kt * units::kFeetPerSecondPerKnot;
+  const double trk = s.track_deg.value_or(s.heading_true_deg) * units::kDeg;
   d.v_north_fps = static_cast<float>(gs * std::cos(trk));
   d.v_east_fps = static_cast<float>(gs * std::sin(trk));
   d.v_down_fps = static_cast<float>(-s.vertical_speed_fpm / 60.0);
