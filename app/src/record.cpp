@@ -48,6 +48,10 @@ int run_record(const RecordOptions& o) {
   }
   std::error_code ec;
   std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "svs record: cannot create %s: %s\n", o.out_dir.c_str(), ec.message().c_str());
+    return 1;
+  }
   std::unique_ptr<datalink::PcapWriter> pcap;
   std::optional<datalink::CandumpWriter> candump;
   if (!cfg.udp.empty()) {
@@ -68,6 +72,7 @@ int run_record(const RecordOptions& o) {
   }
   const std::size_t n_udp = cfg.udp.size();
   std::uint64_t written = 0, failed = 0;
+  std::string first_error;  // written by the decode thread, read after the datalink stopped
   cfg.decode = false;
   cfg.tap = [&](const datalink::Packet& p) {  // the decode thread: one writer at a time
     Status s;
@@ -76,6 +81,7 @@ int run_record(const RecordOptions& o) {
     } else {
       s = pcap->write(p);
     }
+    if (!s && failed == 0) first_error = s.error().message;
     (s ? written : failed)++;
   };
   datalink::StateStore store;
@@ -91,14 +97,22 @@ int run_record(const RecordOptions& o) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   (*link)->stop();
-  if (pcap) pcap->flush();
-  if (candump) candump->flush();
+  // The last buffer goes out here: a full disk at the end is a failure too.
+  for (Status s : {pcap ? pcap->flush() : Status{}, candump ? candump->flush() : Status{}}) {
+    if (!s && first_error.empty()) first_error = s.error().message;
+    if (!s) ++failed;
+  }
   std::uint64_t drops = 0;
   for (const auto& st : (*link)->stats()) drops += st.queue_drops + st.kernel_drops;
   std::printf("svs record: %llu written, %llu write errors, %llu dropped before recording -> %s\n",
               static_cast<unsigned long long>(written), static_cast<unsigned long long>(failed),
               static_cast<unsigned long long>(drops), o.out_dir.c_str());
-  return failed == 0 ? 0 : 1;
+  if (failed > 0) {
+    // Buffered writes: packets accepted before the error was seen may be lost with it.
+    std::fprintf(stderr, "svs record: error: %s; the recording in %s is incomplete\n", first_error.c_str(), o.out_dir.c_str());
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include "svs/datalink/candump.h"
 
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 
 namespace svs::datalink {
 
@@ -127,12 +129,20 @@ std::optional<Decoded<CandumpRecord>> CandumpReader::next() {
 Result<CandumpWriter> CandumpWriter::open(const std::string& path) {
   std::ofstream out(path, std::ios::trunc);
   if (!out) return make_error(ErrorCode::kIo, "candump: cannot create " + path);
-  return CandumpWriter(std::move(out));
+  return CandumpWriter(std::move(out), path);
 }
 
 Status CandumpWriter::write(const CandumpRecord& r) {
+  errno = 0;
   out_ << candump_format_line(r) << '\n';
-  if (!out_) return make_error(ErrorCode::kIo, "candump: write failed");
+  if (!out_) return make_error(ErrorCode::kIo, "candump: writing " + path_ + ": " + (errno != 0 ? std::strerror(errno) : "write error"));
+  return {};
+}
+
+Status CandumpWriter::flush() {
+  errno = 0;
+  out_.flush();
+  if (!out_) return make_error(ErrorCode::kIo, "candump: writing " + path_ + ": " + (errno != 0 ? std::strerror(errno) : "write error"));
   return {};
 }
 

@@ -2,7 +2,10 @@
 
 #include <pcap/pcap.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace svs::datalink {
@@ -10,6 +13,7 @@ namespace svs::datalink {
 struct PcapWriter::Impl {
   pcap_t* dead = nullptr;
   pcap_dumper_t* dumper = nullptr;
+  std::string path;
   ~Impl() {
     if (dumper) pcap_dump_close(dumper);
     if (dead) pcap_close(dead);
@@ -41,6 +45,7 @@ Result<std::unique_ptr<PcapWriter>> PcapWriter::open(const std::string& path) {
   if (!impl->dead) return make_error(ErrorCode::kPlatform, "pcap: pcap_open_dead failed");
   impl->dumper = pcap_dump_open(impl->dead, path.c_str());
   if (!impl->dumper) return make_error(ErrorCode::kIo, "pcap: cannot create " + path + ": " + pcap_geterr(impl->dead));
+  impl->path = path;
   return std::unique_ptr<PcapWriter>(new PcapWriter(std::move(impl)));
 }
 
@@ -78,10 +83,23 @@ Status PcapWriter::write(const Packet& p) {
   h.ts.tv_usec = static_cast<suseconds_t>(p.wall_time_us % 1000000);
   h.caplen = static_cast<bpf_u_int32>(pkt.size());
   h.len = h.caplen;
+  // pcap_dump() reports nothing: the stream's error flag says whether stdio
+  // could write its buffer out (ENOSPC, EFBIG, EIO).
+  FILE* f = pcap_dump_file(impl_->dumper);
+  errno = 0;
   pcap_dump(reinterpret_cast<u_char*>(impl_->dumper), &h, pkt.data());
+  if (std::ferror(f) != 0) {
+    return make_error(ErrorCode::kIo, "pcap: writing " + impl_->path + ": " + (errno != 0 ? std::strerror(errno) : "write error"));
+  }
   return {};
 }
 
-void PcapWriter::flush() { pcap_dump_flush(impl_->dumper); }
+Status PcapWriter::flush() {
+  errno = 0;
+  if (pcap_dump_flush(impl_->dumper) != 0 || std::ferror(pcap_dump_file(impl_->dumper)) != 0) {
+    return make_error(ErrorCode::kIo, "pcap: writing " + impl_->path + ": " + (errno != 0 ? std::strerror(errno) : "write error"));
+  }
+  return {};
+}
 
 }  // namespace svs::datalink

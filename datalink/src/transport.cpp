@@ -15,6 +15,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 #include <cstring>
 #include <mutex>
 #include <thread>
@@ -48,6 +53,42 @@ void set_opt(int fd, int level, int name, T value) {
   (void)::setsockopt(fd, level, name, &value, sizeof value);
 }
 
+// Who holds a UDP port, from /proc: "pid 1234 (svs)", or "" when it cannot
+// be told (another user's process, or no /proc).
+std::string udp_port_holder(std::uint16_t port) {
+  std::set<std::string> inodes;
+  for (const char* table : {"/proc/net/udp", "/proc/net/udp6"}) {
+    std::ifstream in(table);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::istringstream f(line);
+      std::string slot, local, remote, state, queues, timer, retr, uid, timeout, inode;
+      if (!(f >> slot >> local >> remote >> state >> queues >> timer >> retr >> uid >> timeout >> inode)) continue;
+      const auto colon = local.rfind(':');
+      if (colon == std::string::npos) continue;
+      if (std::strtoul(local.c_str() + colon + 1, nullptr, 16) == port && inode != "0") inodes.insert("socket:[" + inode + "]");
+    }
+  }
+  if (inodes.empty()) return "";
+  std::error_code ec;
+  for (const auto& proc : std::filesystem::directory_iterator("/proc", ec)) {
+    const std::string pid = proc.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::error_code fd_ec;
+    for (const auto& fd : std::filesystem::directory_iterator(proc.path() / "fd", fd_ec)) {
+      std::error_code link_ec;
+      const auto target = std::filesystem::read_symlink(fd.path(), link_ec);
+      if (link_ec || !inodes.contains(target.string())) continue;
+      std::ifstream comm(proc.path() / "comm");
+      std::string name;
+      std::getline(comm, name);
+      return "pid " + pid + " (" + name + ")";
+    }
+  }
+  return "";
+}
+
 Result<Fd> open_udp(const UdpEndpoint& ep, int rcvbuf) {
   in6_addr a6{};
   in_addr a4{};
@@ -57,7 +98,9 @@ Result<Fd> open_udp(const UdpEndpoint& ep, int rcvbuf) {
   }
   Fd s(::socket(v6 ? AF_INET6 : AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
   if (s.fd < 0) return make_error(ErrorCode::kPlatform, "udp: socket: " + errno_text());
-  set_opt(s.fd, SOL_SOCKET, SO_REUSEADDR, 1);
+  // No SO_REUSEADDR: a second process binding the display's port would take
+  // its datagrams (Linux delivers unicast UDP to one of the sockets), so the
+  // port is the display's alone and a second bind fails, saying who holds it.
   set_opt(s.fd, SOL_SOCKET, SO_BROADCAST, 1);
   set_opt(s.fd, SOL_SOCKET, SO_RXQ_OVFL, 1);
   set_opt(s.fd, SOL_SOCKET, SO_TIMESTAMP, 1);
@@ -81,7 +124,15 @@ Result<Fd> open_udp(const UdpEndpoint& ep, int rcvbuf) {
     bound = ::bind(s.fd, reinterpret_cast<const sockaddr*>(&sa), sizeof sa);
   }
   if (bound != 0) {
-    return make_error(ErrorCode::kPlatform, "udp: bind " + ep.bind_address + " port " + std::to_string(ep.port) + ": " + errno_text());
+    const int err = errno;
+    std::string why = "udp: bind " + ep.bind_address + " port " + std::to_string(ep.port) + ": " + errno_text();
+    if (err == EADDRINUSE) {
+      const std::string holder = udp_port_holder(ep.port);
+      why += holder.empty() ? " (another process receives on it)" : " (held by " + holder + ")";
+      why += "; to record beside a running display, record its traffic with tshark/tcpdump on the port, or stop it and "
+             "let `svs record` take the port";
+    }
+    return make_error(ErrorCode::kPlatform, why);
   }
   return s;
 }

@@ -44,11 +44,13 @@ class CandumpWriter {
  public:
   static Result<CandumpWriter> open(const std::string& path);
   Status write(const CandumpRecord& r);
-  void flush() { out_.flush(); }
+  // Writes the buffer out; an error names the file.
+  Status flush();
 
  private:
-  explicit CandumpWriter(std::ofstream out) : out_(std::move(out)) {}
+  CandumpWriter(std::ofstream out, std::string path) : out_(std::move(out)), path_(std::move(path)) {}
   std::ofstream out_;
+  std::string path_;
 };
 
 }  // namespace svs::datalink

@@ -17,8 +17,12 @@ class PcapWriter {
   ~PcapWriter();
   PcapWriter(const PcapWriter&) = delete;
   PcapWriter& operator=(const PcapWriter&) = delete;
-  Status write(const Packet& udp_packet);  // uses wall_time_us, addresses, ports, bytes
-  void flush();
+  // Uses wall_time_us, addresses, ports, bytes. Writes are buffered: a full
+  // disk shows at the write whose buffer could not be written out (and at
+  // every write after it), never silently.
+  Status write(const Packet& udp_packet);
+  // Writes the buffer out; an error names the file and the reason.
+  Status flush();
   struct Impl;
 
  private:
