@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "svs/display/airports.h"
+#include "svs/display/capture.h"
 #include "svs/display/trajectory.h"
 #include "svs/core/units.h"
 
@@ -107,11 +108,7 @@ std::string json_number(double v) {
 }
 
 Status write_text_file(const std::string& path, const std::string& text) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) return make_error(ErrorCode::kIo, "cannot write " + path);
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) return make_error(ErrorCode::kIo, "cannot write " + path);
-  return {};
+  return display::write_file_atomically(path, text.data(), text.size());
 }
 
 }  // namespace svs::app

@@ -1,11 +1,13 @@
 #include "svs/display/frame_clock.h"
 
-#include <cassert>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <thread>
+
+#include "svs/display/capture.h"
 
 namespace svs::display {
 
@@ -117,8 +119,7 @@ std::string json_string(const std::string& text) {
 
 Status write_timing_json(const std::string& path, const FrameSummary& s,
                          const std::vector<FrameRecord>& records, const std::string& context_json) {
-  std::ofstream out(path);
-  if (!out) return make_error(ErrorCode::kIo, "cannot write timing JSON: " + path);
+  std::ostringstream out;
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "{\n  \"rate_hz\": %.3f,\n  \"period_ms\": %.4f,\n  \"frames\": %llu,\n  \"missed\": %llu,\n"
@@ -141,8 +142,8 @@ Status write_timing_json(const std::string& path, const FrameSummary& s,
     out << buf;
   }
   out << "  ]\n}\n";
-  if (!out) return make_error(ErrorCode::kIo, "short write of timing JSON: " + path);
-  return {};
+  const std::string text = out.str();
+  return write_file_atomically(path, text.data(), text.size());
 }
 
 }  // namespace svs::display

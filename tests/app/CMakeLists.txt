@@ -19,7 +19,8 @@ add_test(NAME Svs.ReplayStoppedBySigintWritesItsStats
 set_tests_properties(Svs.RunStoppedBySigtermWritesItsTiming Svs.ReplayStoppedBySigintWritesItsStats
   PROPERTIES LABELS cli TIMEOUT 120)
 
-# Exclusive datalink ports (a real second process) and a full disk under svs record.
-add_test(NAME Svs.DatalinkPortIsExclusiveAndRecordFailsLoudlyOnAFullDisk
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_datalink_outputs.sh $<TARGET_FILE:svs> ${CMAKE_CURRENT_BINARY_DIR}/datalink-outputs)
-set_tests_properties(Svs.DatalinkPortIsExclusiveAndRecordFailsLoudlyOnAFullDisk PROPERTIES LABELS cli TIMEOUT 120)
+# Exclusive datalink ports (a real second process), and a full disk (RLIMIT_FSIZE)
+# under svs record and svs run.
+add_test(NAME Svs.PortsAreExclusiveAndWritesFailLoudly
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs_fail_loudly.sh $<TARGET_FILE:svs> ${CMAKE_CURRENT_BINARY_DIR}/outputs)
+set_tests_properties(Svs.PortsAreExclusiveAndWritesFailLoudly PROPERTIES LABELS cli TIMEOUT 120)

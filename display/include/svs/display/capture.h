@@ -17,6 +17,9 @@ struct Image {
 
 // Format from the extension (.png, .tif, .exr, ...).
 Status write_image(const std::string& path, const Image& image);
+// Writes size bytes as path.partial, every write checked, then renames it to
+// path: a reader never sees a truncated file; on an error nothing is left.
+Status write_file_atomically(const std::string& path, const void* data, std::size_t size);
 Result<Image> read_image_rgba(const std::string& path);
 
 }  // namespace svs::display

@@ -1,10 +1,12 @@
 #!/bin/sh
-# check_datalink_outputs.sh SVS OUT_DIR: the datalink's ports and files fail loudly.
+# check_outputs_fail_loudly.sh SVS OUT_DIR: ports and files fail loudly.
 #  1. Exclusive ports: with `svs monitor` receiving on a port (a real second
 #     process), `svs record` on the same port fails, naming the holder, instead
 #     of silently taking the display's datagrams.
 #  2. A full disk (RLIMIT_FSIZE, SIGXFSZ ignored so write() fails with EFBIG):
 #     `svs record` reports the write error, names the file and exits 1.
+#  3. The same limit under `svs run`: the frame that cannot be written ends the
+#     run with the file named, and no truncated PNG is left behind.
 set -u
 svs=$1 out=$2
 rm -rf "$out"; mkdir -p "$out"
@@ -36,4 +38,12 @@ rc=$?
 cat "$out/record2.txt"
 [ "$rc" -eq 1 ] || { echo "FAIL: record on a full disk exited $rc, expected 1"; exit 1; }
 grep -q "error: pcap: writing $out/rec2/udp.pcap: File too large" "$out/record2.txt" || { echo "FAIL: no write error naming the file"; exit 1; }
-echo "ok: held port refused with its holder named; full disk reported"
+
+# 3. svs run's captured frames (a 512x384 PNG is larger than 32 KiB).
+( trap '' XFSZ; ulimit -f 64; exec "$svs" run --frames 30 --capture-every 10 --size 512x384 --out-dir "$out/run" ) >"$out/run.txt" 2>&1
+rc=$?
+cat "$out/run.txt"
+[ "$rc" -eq 1 ] || { echo "FAIL: svs run on a full disk exited $rc, expected 1"; exit 1; }
+grep -q "cannot write $out/run/frame_00000.png: File too large" "$out/run.txt" || { echo "FAIL: no write error naming the frame"; exit 1; }
+if ls "$out/run/" | grep -q 'png'; then echo "FAIL: a partial PNG was left behind:"; ls -la "$out/run"; exit 1; fi
+echo "ok: held port refused with its holder named; full disk reported by record and run, nothing truncated left"
