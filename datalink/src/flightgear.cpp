@@ -28,6 +28,7 @@ Decoded<FlightGearData> flightgear_decode(std::span<const std::uint8_t> d) {
   const char* const last = p + end;
   std::array<double, kFlightGearFieldCount> v{};
   std::size_t n = 0;
+  std::uint32_t non_finite = 0;
   while (true) {
     const char* comma = p;
     while (comma < last && *comma != ',') ++comma;
@@ -41,7 +42,7 @@ Decoded<FlightGearData> flightgear_decode(std::span<const std::uint8_t> d) {
     if (r.ec != std::errc() || r.ptr != comma || b == comma) {
       return decode_failure(DecodeError::kBadText, "flightgear: field " + field(n) + " is not a number");
     }
-    if (!std::isfinite(x)) return decode_failure(DecodeError::kNonFinite, "flightgear: field " + field(n) + " is not finite");
+    if (!std::isfinite(x)) ++non_finite;  // returned as it is: Ingest publishes that value invalid
     v[n++] = x;
     if (comma == last) break;
     p = comma + 1;
@@ -49,7 +50,7 @@ Decoded<FlightGearData> flightgear_decode(std::span<const std::uint8_t> d) {
   if (n != kFlightGearFieldCount) {
     return decode_failure(DecodeError::kBadText, "flightgear: " + std::to_string(n) + " fields, need " + std::to_string(kFlightGearFieldCount));
   }
-  FlightGearData f{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13], v[14]};
+  FlightGearData f{v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11], v[12], v[13], v[14], non_finite};
   return f;
 }
 

@@ -71,9 +71,8 @@ Decoded<Gdl90Message> decode_traffic(std::span<const std::uint8_t> m) {
   t.address = be24(&m[2]);
   t.lat_deg = sign_extend(be24(&m[5]), 24) * kLatLonLsb;
   t.lon_deg = sign_extend(be24(&m[8]), 24) * kLatLonLsb;
-  if (t.lat_deg > 90.0 || t.lat_deg < -90.0) {
-    return decode_failure(DecodeError::kOutOfRange, std::string(what) + ": latitude " + std::to_string(t.lat_deg));
-  }
+  // Latitude beyond +-90 is returned as it is (per-field validity): Ingest
+  // publishes an ownship latitude invalid and drops such a traffic target.
   const std::uint32_t alt = (static_cast<std::uint32_t>(m[11]) << 4) | (m[12] >> 4);
   if (alt != 0xFFF) t.pressure_altitude_ft = alt * 25.0 - 1000.0;
   const std::uint8_t misc = m[12] & 0x0F;
@@ -87,8 +86,8 @@ Decoded<Gdl90Message> decode_traffic(std::span<const std::uint8_t> m) {
   const std::uint32_t vv = (static_cast<std::uint32_t>(m[15] & 0x0F) << 8) | m[16];
   if (vv != 0x800) {
     const std::int32_t v = sign_extend(vv, 12);
-    if (v > 510 || v < -510) return decode_failure(DecodeError::kOutOfRange, std::string(what) + ": vertical velocity code " + std::to_string(v));
-    t.vertical_speed_fpm = v * 64.0;
+    if (v > 510 || v < -510) t.vertical_speed_reserved = true;  // that field only: the report stands
+    else t.vertical_speed_fpm = v * 64.0;
   }
   t.track_deg = m[17] * (360.0 / 256.0);
   t.emitter_category = m[18];
@@ -141,18 +140,15 @@ Decoded<Gdl90Message> decode_foreflight(std::span<const std::uint8_t> m) {
     const std::uint16_t ias = be16(&m[8]), tas = be16(&m[10]);
     if (roll != 0x7FFF) {
       const double r = sign_extend(roll, 16) / 10.0;
-      if (r < -180.0 || r > 180.0) return decode_failure(DecodeError::kOutOfRange, "foreflight ahrs: roll " + std::to_string(r));
       a.roll_deg = r;
     }
     if (pitch != 0x7FFF) {
       const double p = sign_extend(pitch, 16) / 10.0;
-      if (p < -90.0 || p > 90.0) return decode_failure(DecodeError::kOutOfRange, "foreflight ahrs: pitch " + std::to_string(p));
       a.pitch_deg = p;
     }
     if (hdg != 0xFFFF) {
       a.heading_magnetic = (hdg & 0x8000) != 0;
       const double h = sign_extend(hdg & 0x7FFFu, 15) / 10.0;
-      if (h < -360.0 || h > 360.0) return decode_failure(DecodeError::kOutOfRange, "foreflight ahrs: heading " + std::to_string(h));
       a.heading_deg = h;
     }
     if (ias != 0xFFFF) a.ias_kt = static_cast<double>(ias);

@@ -31,16 +31,11 @@ struct Batch {
   // top), not a range error.
   void add_height_above_ground(double agl_ft) {
     const double top = value_info(ValueId::kRadioHeight).max;
-    if (agl_ft > top) add(ValueId::kRadioHeight, top, Quality::kInvalid);
+    if (std::isfinite(agl_ft) && agl_ft > top) add(ValueId::kRadioHeight, top, Quality::kInvalid);
     else add(ValueId::kRadioHeight, agl_ft);
   }
   std::span<Sample> span() { return {s.data(), n}; }
 };
-
-double wrap360(double deg) {
-  double d = std::fmod(deg, 360.0);
-  return d < 0 ? d + 360.0 : d;
-}
 
 }  // namespace
 
@@ -51,19 +46,32 @@ Ingest::Ingest(StateStore& store, Protocol protocol, SourceId source)
 
 void Ingest::fail(DecodeError kind) { store_.count_error(source_, kind); }
 
-void Ingest::publish_checked(std::span<Sample> samples, TimePoint rx) {
-  std::uint64_t range_errors = 0;
+// The range check (values.h): per value, so one bad field takes down only its
+// own value. Counted per value in range_errors and once per message and kind
+// (non_finite, out_of_range) in errors_by_kind. A value the source already
+// marked invalid or failed is not checked (its number means nothing). An
+// invalid value is stored as received when finite (svs monitor shows what
+// came), as 0 when not: the store never holds a NaN. decoder_out_of_range:
+// fields the decoder found outside their format's range and left out (a
+// reserved GDL 90 vertical-velocity code), counted the same way.
+void Ingest::publish_checked(std::span<Sample> samples, TimePoint rx, std::uint64_t decoder_out_of_range) {
+  std::uint64_t non_finite = 0, out_of_range = decoder_out_of_range;
   for (Sample& s : samples) {
-    if (s.id == ValueId::kHeading || s.id == ValueId::kTrack) s.value = wrap360(s.value);
-    const ValueInfo& info = value_info(s.id);
-    if (!std::isfinite(s.value) || s.value < info.min || s.value > info.max) {
-      if (s.quality == Quality::kValid) s.quality = Quality::kInvalid;
-      ++range_errors;
+    if (in_range(s.id, s.value)) {
+      s.value = normalised(s.id, s.value);
+      continue;
     }
+    const bool finite = std::isfinite(s.value);
+    if (!finite) s.value = 0.0;
+    if (s.quality != Quality::kValid) continue;
+    s.quality = Quality::kInvalid;
+    ++(finite ? out_of_range : non_finite);
   }
   store_.publish(source_, samples, rx);
   store_.count_message(source_, rx);
-  if (range_errors) store_.count_error(source_, DecodeError::kOutOfRange);
+  store_.count_range_errors(source_, non_finite + out_of_range);
+  if (non_finite) store_.count_error(source_, DecodeError::kNonFinite);
+  if (out_of_range) store_.count_error(source_, DecodeError::kOutOfRange);
 }
 
 void Ingest::datagram(std::span<const std::uint8_t> bytes, TimePoint rx) {
@@ -87,7 +95,7 @@ void Ingest::datagram(std::span<const std::uint8_t> bytes, TimePoint rx) {
       b.add(ValueId::kLatitude, x->lat_deg);
       b.add(ValueId::kLongitude, x->lon_deg);
       b.add(ValueId::kAltitudeMsl, x->alt_ft_msl);
-      b.add(ValueId::kRadioHeight, x->alt_ft_agl);
+      if (x->alt_ft_agl) b.add_height_above_ground(*x->alt_ft_agl);
       publish_checked(b.span(), rx);
       return;
     }
@@ -154,8 +162,19 @@ void Ingest::gdl90(std::span<const std::uint8_t> bytes, TimePoint rx) {
     if (!msg) { fail(msg.error().kind); continue; }
     if (const auto* t = std::get_if<Gdl90Traffic>(&*msg)) {
       if (!t->ownship) {
+        // A target beyond the pole has no position: counted, not shown. A
+        // reserved vertical-velocity code leaves the target without one.
+        if (!in_range(ValueId::kLatitude, t->lat_deg)) {
+          store_.count_range_errors(source_, 1);
+          fail(DecodeError::kOutOfRange);
+          continue;
+        }
         store_.publish_traffic(source_, *t, rx);
         store_.count_message(source_, rx);
+        if (t->vertical_speed_reserved) {
+          store_.count_range_errors(source_, 1);
+          fail(DecodeError::kOutOfRange);
+        }
         continue;
       }
       Batch b;
@@ -164,9 +183,10 @@ void Ingest::gdl90(std::span<const std::uint8_t> bytes, TimePoint rx) {
       b.add(ValueId::kLongitude, t->lon_deg, pos_q);
       b.add(ValueId::kPressureAltitude, t->pressure_altitude_ft);
       b.add(ValueId::kGroundSpeed, t->ground_speed_kt);
-      b.add(ValueId::kVerticalSpeed, t->vertical_speed_fpm);
+      if (t->vertical_speed_reserved) b.add(ValueId::kVerticalSpeed, 0.0, Quality::kInvalid);
+      else b.add(ValueId::kVerticalSpeed, t->vertical_speed_fpm);
       if (t->track_type == 1) b.add(ValueId::kTrack, t->track_deg);
-      publish_checked(b.span(), rx);
+      publish_checked(b.span(), rx, t->vertical_speed_reserved ? 1 : 0);
     } else if (const auto* g = std::get_if<Gdl90GeoAltitude>(&*msg)) {
       Batch b;
       b.add(ValueId::kHeightEllipsoid, g->height_ellipsoid_ft, g->vertical_warning ? Quality::kInvalid : Quality::kValid);

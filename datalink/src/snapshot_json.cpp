@@ -81,6 +81,12 @@ std::string snapshot_to_json(const StateSnapshot& s, double elapsed_s) {
     u64(o, c.sequence_gaps);
     o += ",\"sequence_repeats\":";
     u64(o, c.sequence_repeats);
+    o += ",\"range_errors\":";
+    u64(o, c.range_errors);
+    o += ",\"position_jumps\":";
+    u64(o, c.position_jumps);
+    o += ",\"position_reacquired\":";
+    u64(o, c.position_reacquired);
     o += ",\"errors\":{";
     bool fe = true;
     for (std::size_t k = 0; k < kDecodeErrorCount; ++k) {

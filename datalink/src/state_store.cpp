@@ -28,14 +28,35 @@ const char* to_string(Selection s) {
   return "unknown";
 }
 
+double great_circle_m(double lat1_deg, double lon1_deg, double lat2_deg, double lon2_deg) noexcept {
+  constexpr double kR = 6371008.8, kRad = 3.14159265358979323846 / 180.0;
+  const double p1 = lat1_deg * kRad, p2 = lat2_deg * kRad;
+  const double dp = p2 - p1, dl = (lon2_deg - lon1_deg) * kRad;
+  const double a = std::sin(dp / 2) * std::sin(dp / 2) + std::cos(p1) * std::cos(p2) * std::sin(dl / 2) * std::sin(dl / 2);
+  return 2.0 * kR * std::asin(std::sqrt(std::clamp(a, 0.0, 1.0)));
+}
+
+namespace {
+
+constexpr double kKnotMps = 1852.0 / 3600.0;
+
+// b could have been reached from a in the time between them.
+bool consistent_fixes(double lat_a, double lon_a, TimePoint ta, double lat_b, double lon_b, TimePoint tb) {
+  const double dt = std::max(0.0, std::abs(seconds_between(ta, tb)));
+  const double bound = std::max(kPositionJumpFloorM, kPositionJumpMaxSpeedKt * kKnotMps * dt);
+  return great_circle_m(lat_a, lon_a, lat_b, lon_b) <= bound;
+}
+
+}  // namespace
+
 StateStore::StateStore(FreshnessLimits limits) : limits_(limits) {
-  sources_.push_back(Source{SourceConfig{"local", 0, 0.0}, {}, std::nullopt});
+  sources_.push_back(Source{SourceConfig{"local", 0, 0.0}, {}, std::nullopt, {}});
 }
 
 SourceId StateStore::add_source(SourceConfig config) {
   std::lock_guard lock(mutex_);
   assert(sources_.size() < kMaxSources && "too many datalink sources");
-  sources_.push_back(Source{std::move(config), {}, std::nullopt});
+  sources_.push_back(Source{std::move(config), {}, std::nullopt, {}});
   return static_cast<SourceId>(sources_.size() - 1);
 }
 
@@ -56,20 +77,78 @@ double StateStore::freshness_limit_s(ValueId id, SourceId source) const {
   return 2.0 * period;
 }
 
-void StateStore::store_sample(SourceId source, const Sample& s, TimePoint receive_time) {
+void StateStore::store_sample(SourceId source, const Sample& s, TimePoint receive_time, bool held) {
   assert(source < sources_.size());
   Slot& slot = slots_[index_of(s.id)][source];
   slot.present = true;
   slot.value = s.value;
-  slot.quality = s.quality;
+  slot.quality = held ? Quality::kInvalid : s.quality;
   slot.receive_time = receive_time;
   slot.source_time = s.source_time;
+  slot.held_by_position_check = held;
+}
+
+bool StateStore::check_fix(Source& src, double lat, double lon, TimePoint t) {
+  PositionCheck& pc = src.position;
+  const Fix f{lat, lon, t};
+  if (!pc.accepted || consistent_fixes(pc.accepted->lat_deg, pc.accepted->lon_deg, pc.accepted->t, lat, lon, t)) {
+    pc.accepted = f;
+    pc.consistent_candidates = 0;
+    return true;
+  }
+  const Fix& c = pc.last_candidate;
+  if (pc.consistent_candidates > 0 && consistent_fixes(c.lat_deg, c.lon_deg, c.t, lat, lon, t)) {
+    ++pc.consistent_candidates;
+  } else {
+    pc.consistent_candidates = 1;
+  }
+  pc.last_candidate = f;
+  if (pc.consistent_candidates >= kPositionConfirmFixes) {
+    pc.accepted = f;
+    pc.consistent_candidates = 0;
+    src.counters.position_reacquired++;
+    return true;
+  }
+  src.counters.position_jumps++;
+  return false;
 }
 
 void StateStore::publish(SourceId source, std::span<const Sample> samples, TimePoint receive_time) {
   std::lock_guard lock(mutex_);
-  for (const Sample& s : samples) store_sample(source, s, receive_time);
-  sources_[source].last_receive = receive_time;
+  assert(source < sources_.size());
+  Source& src = sources_[source];
+  // The position rate check (state_store.h): datalink sources only.
+  bool has_fix = false, hold = false;
+  bool lat_here = false, lon_here = false;
+  if (source != 0) {
+    for (const Sample& s : samples) {
+      if (s.quality != Quality::kValid) continue;
+      if (s.id == ValueId::kLatitude) { src.position.lat_deg = s.value; lat_here = true; }
+      if (s.id == ValueId::kLongitude) { src.position.lon_deg = s.value; lon_here = true; }
+    }
+    if ((lat_here || lon_here) && src.position.lat_deg && src.position.lon_deg) {
+      has_fix = true;
+      hold = !check_fix(src, *src.position.lat_deg, *src.position.lon_deg, receive_time);
+    }
+  }
+  for (const Sample& s : samples) {
+    const bool component = s.id == ValueId::kLatitude || s.id == ValueId::kLongitude;
+    store_sample(source, s, receive_time, has_fix && hold && component && s.quality == Quality::kValid);
+  }
+  if (has_fix && !hold) {
+    // A component that came in an earlier message and was held there is part
+    // of this accepted fix: valid again (CAN sends latitude and longitude apart).
+    const auto release = [&](ValueId id, const std::optional<double>& v) {
+      Slot& slot = slots_[index_of(id)][source];
+      if (slot.held_by_position_check && v && slot.value == *v) {
+        slot.quality = Quality::kValid;
+        slot.held_by_position_check = false;
+      }
+    };
+    if (!lat_here) release(ValueId::kLatitude, src.position.lat_deg);
+    if (!lon_here) release(ValueId::kLongitude, src.position.lon_deg);
+  }
+  src.last_receive = receive_time;
 }
 
 void StateStore::publish_position(const Position& p, TimePoint source_time, TimePoint receive_time,
@@ -150,6 +229,12 @@ void StateStore::count_error(SourceId source, DecodeError kind) {
   auto& c = sources_[source].counters;
   c.decode_errors++;
   c.errors_by_kind[static_cast<std::size_t>(kind)]++;
+}
+
+void StateStore::count_range_errors(SourceId source, std::uint64_t values) {
+  if (values == 0) return;
+  std::lock_guard lock(mutex_);
+  sources_[source].counters.range_errors += values;
 }
 
 void StateStore::count_drops(SourceId source, std::uint64_t n) {

@@ -166,10 +166,27 @@ TEST(Gdl90, RejectsUnknownMessageId) {
   EXPECT_EQ(gdl90_decode_message(std::vector<std::uint8_t>{0x65, 0x09, 0}).error().kind, DecodeError::kUnknownId);
 }
 
-TEST(Gdl90, RejectsLatitudeBeyondThePole) {
+// Per-field validity: a latitude beyond the pole or a reserved vertical-velocity
+// code does not reject the report; Ingest invalidates those fields
+// (test_ingest.cpp, Ingest.Gdl90OwnshipBadFieldsInvalidateOnlyThemselves).
+TEST(Gdl90, ReturnsLatitudeBeyondThePoleAsDecoded) {
   auto msg = gdl90_encode_traffic(sample_ownship());
   msg[5] = 0x7F; msg[6] = 0xFF; msg[7] = 0xFF;  // +180 deg
-  EXPECT_EQ(gdl90_decode_message(msg).error().kind, DecodeError::kOutOfRange);
+  auto m = gdl90_decode_message(msg);
+  ASSERT_TRUE(m.ok()) << m.error().detail;
+  EXPECT_GT(std::get<Gdl90Traffic>(*m).lat_deg, 179.9);
+}
+
+TEST(Gdl90, MarksAReservedVerticalVelocityCodeAndKeepsTheReport) {
+  auto msg = gdl90_encode_traffic(sample_ownship());
+  msg[15] = static_cast<std::uint8_t>((msg[15] & 0xF0) | 0x02);
+  msg[16] = 0x00;  // 0x200 = 512 > 510: reserved
+  auto m = gdl90_decode_message(msg);
+  ASSERT_TRUE(m.ok()) << m.error().detail;
+  const auto& t = std::get<Gdl90Traffic>(*m);
+  EXPECT_TRUE(t.vertical_speed_reserved);
+  EXPECT_FALSE(t.vertical_speed_fpm);
+  EXPECT_TRUE(t.ground_speed_kt);
 }
 
 TEST(Gdl90, DecodesGeometricAltitude) {
@@ -212,10 +229,12 @@ TEST(ForeFlight, DecodesAhrsWithInvalidMarkers) {
   EXPECT_FALSE(d.tas_kt);  // 0xFFFF
 }
 
-TEST(ForeFlight, RejectsRollBeyond180) {
+TEST(ForeFlight, ReturnsRollBeyond180AsDecodedForTheRangeCheck) {
   auto msg = gdl90_encode_foreflight_ahrs({});
   msg[2] = 0x07; msg[3] = 0x09;  // 1801 tenths
-  EXPECT_EQ(gdl90_decode_message(msg).error().kind, DecodeError::kOutOfRange);
+  auto m = gdl90_decode_message(msg);
+  ASSERT_TRUE(m.ok()) << m.error().detail;
+  EXPECT_NEAR(*std::get<ForeFlightAhrs>(*m).roll_deg, 180.1, 1e-9);
 }
 
 TEST(ForeFlight, DecodesIdMessage) {

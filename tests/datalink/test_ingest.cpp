@@ -124,17 +124,6 @@ TEST(Ingest, CanFixFailureFlagReachesTheStoreAsFailed) {
   EXPECT_EQ(store.snapshot(Clock::now())[ValueId::kRoll].quality, Quality::kFailed);
 }
 
-TEST(Ingest, XPlaneNanRecordIsCountedNotPublished) {
-  StateStore store;
-  const SourceId src = store.add_source({"xplane", 0, 0.0});
-  Ingest in(store, Protocol::kXPlane, src);
-  const XPlaneRecord r[] = {{17, {std::numeric_limits<float>::quiet_NaN(), 0, 0, 0, 0, 0, 0, 0}}};
-  in.datagram(xplane_encode(r), Clock::now());
-  const auto s = store.snapshot(Clock::now());
-  EXPECT_EQ(errors_of(s, src, DecodeError::kNonFinite), 1u);
-  EXPECT_EQ(s[ValueId::kPitch].quality, Quality::kNeverReceived);
-}
-
 TEST(Ingest, WeatherProductReachesTheStoreWhenComplete) {
   StateStore store;
   const SourceId src = store.add_source({"weather", 0, 0.0});

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -62,12 +63,26 @@ TEST(XPlane, RejectsMalformedPackets) {
   trunc.pop_back();
   EXPECT_EQ(xplane_decode(trunc).error().kind, DecodeError::kBadLength);
   EXPECT_EQ(xplane_decode(std::vector<std::uint8_t>(good.begin(), good.begin() + 5)).error().kind, DecodeError::kTooShort);
-  const XPlaneRecord nan[] = {rec(17, {std::numeric_limits<float>::quiet_NaN(), 0, 0, 0, 0, 0, 0, 0})};
-  EXPECT_EQ(xplane_decode(xplane_encode(nan)).error().kind, DecodeError::kNonFinite);
-  const XPlaneRecord inf[] = {rec(20, {0, std::numeric_limits<float>::infinity(), 0, 0, 0, 0, 0, 0})};
-  EXPECT_EQ(xplane_decode(xplane_encode(inf)).error().kind, DecodeError::kNonFinite);
   const XPlaneRecord neg[] = {rec(-5, {0, 0, 0, 0, 0, 0, 0, 0})};
   EXPECT_EQ(xplane_decode(xplane_encode(neg)).error().kind, DecodeError::kOutOfRange);
+}
+
+// Per-field validity: a NaN/Inf in a slot the display reads is returned as it
+// is (Ingest publishes that value invalid), one in a slot it does not read is
+// ignored; the datagram is not rejected for either.
+TEST(XPlane, ReturnsNonFiniteFieldsAsTheyAre) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const XPlaneRecord r[] = {rec(17, {nan, 2, 3, 4, nan, 6, 7, 8}), rec(20, {22, inf, 3000, 500, 0, 0, 0, 0}),
+                            rec(21, {nan, nan, nan, nan, nan, nan, nan, nan})};
+  auto x = xplane_decode(xplane_encode(r));
+  ASSERT_TRUE(x.ok()) << x.error().detail;
+  EXPECT_EQ(x->non_finite_fields, 2u);  // pitch, longitude; slot 4 of 17 and index 21 are not read
+  ASSERT_TRUE(x->pitch_deg);
+  EXPECT_TRUE(std::isnan(*x->pitch_deg));
+  EXPECT_DOUBLE_EQ(*x->roll_deg, 2.0);
+  EXPECT_TRUE(std::isinf(*x->lon_deg));
+  EXPECT_DOUBLE_EQ(*x->lat_deg, 22.0);
+  EXPECT_EQ(x->ignored_records, 1u);
 }
 
 TEST(FlightGear, DecodesALineOfTheShippedProtocol) {
@@ -84,7 +99,7 @@ TEST(FlightGear, DecodesALineOfTheShippedProtocol) {
 }
 
 TEST(FlightGear, RoundTripsTheEncoder) {
-  FlightGearData d{47.5, 8.5, 3000, 1500, 1, 2, 3, 100, -300, 105, 4, 5, 0.5, 104, 1009.5};
+  FlightGearData d{47.5, 8.5, 3000, 1500, 1, 2, 3, 100, -300, 105, 4, 5, 0.5, 104, 1009.5, 0};
   auto f = flightgear_decode(bytes(flightgear_encode(d)));
   ASSERT_TRUE(f.ok());
   EXPECT_DOUBLE_EQ(f->lat_deg, 47.5);
@@ -115,8 +130,13 @@ TEST(FlightGear, RejectsMalformedLines) {
   EXPECT_EQ(flightgear_decode(bytes("1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16\n")).error().kind, DecodeError::kBadText);
   EXPECT_EQ(flightgear_decode(bytes("1,2,x,4,5,6,7,8,9,10,11,12,13,14,15\n")).error().kind, DecodeError::kBadText);
   EXPECT_EQ(flightgear_decode(bytes("1,2,,4,5,6,7,8,9,10,11,12,13,14,15\n")).error().kind, DecodeError::kBadText);
-  EXPECT_EQ(flightgear_decode(bytes("1,2,nan,4,5,6,7,8,9,10,11,12,13,14,15\n")).error().kind, DecodeError::kNonFinite);
-  EXPECT_EQ(flightgear_decode(bytes("1,2,3,4,5,6,7,8,9,10,11,12,13,14,inf\n")).error().kind, DecodeError::kNonFinite);
+  // nan/inf are numbers to the line format: returned as they are (per-field validity).
+  const auto nan = flightgear_decode(bytes("1,2,nan,4,5,6,7,8,9,10,11,12,13,14,inf\n"));
+  ASSERT_TRUE(nan.ok()) << nan.error().detail;
+  EXPECT_EQ(nan->non_finite_fields, 2u);
+  EXPECT_TRUE(std::isnan(nan->alt_ft_msl));
+  EXPECT_TRUE(std::isinf(nan->baro_hpa));
+  EXPECT_DOUBLE_EQ(nan->lat_deg, 1.0);
   EXPECT_EQ(flightgear_decode(bytes(std::string(2000, '1'))).error().kind, DecodeError::kTooLong);
 }
 

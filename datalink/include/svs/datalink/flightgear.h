@@ -27,6 +27,9 @@ struct FlightGearData {
   double ias_kt = 0, vertical_speed_fpm = 0, ground_speed_kt = 0, track_deg = 0;
   double aoa_deg = 0, sideslip_deg = 0;
   double tas_kt = 0, baro_hpa = 0;
+  // Fields that read "nan" / "inf": returned as they are (per-field validity:
+  // Ingest publishes those values invalid, the rest of the line valid).
+  std::uint32_t non_finite_fields = 0;
 };
 
 Decoded<FlightGearData> flightgear_decode(std::span<const std::uint8_t> datagram);

@@ -45,7 +45,10 @@ struct Gdl90Heartbeat {
   std::uint16_t basic_long_received = 0;     // 10 bits
 };
 
-// Ownship (0x0A) and traffic (0x14) reports share one layout.
+// Ownship (0x0A) and traffic (0x14) reports share one layout. Per-field
+// validity: a latitude beyond +-90 is returned as decoded and a reserved
+// vertical-velocity code as vertical_speed_reserved; the report is not
+// rejected for either (Ingest invalidates those fields and counts them).
 struct Gdl90Traffic {
   bool ownship = false;
   std::uint8_t alert_status = 0;
@@ -61,6 +64,7 @@ struct Gdl90Traffic {
   std::uint8_t nacp = 0;
   std::optional<double> ground_speed_kt;
   std::optional<double> vertical_speed_fpm;
+  bool vertical_speed_reserved = false;  // a code beyond +-510 (reserved): no vertical speed, counted by Ingest
   double track_deg = 0.0;
   std::uint8_t emitter_category = 0;
   std::string callsign;  // trailing spaces trimmed
@@ -87,6 +91,8 @@ struct ForeFlightId {
   std::uint32_t capabilities = 0;
 };
 
+// Roll, pitch and heading are returned as decoded even beyond +-180 / +-90 /
+// +-360 (per-field validity: Ingest's range check invalidates that value alone).
 struct ForeFlightAhrs {
   std::optional<double> roll_deg;
   std::optional<double> pitch_deg;

@@ -1,7 +1,8 @@
 // svs/datalink/ingest.h — decode -> validate -> store, for one source. Each
 // received datagram or CAN frame goes through the protocol's pure decoder;
-// the result is range-checked and published to the StateStore as one unit,
-// errors are counted per source and kind. Runs on the datalink's decode
+// the result is range-checked per value (values.h: a bad field invalidates
+// its own value, the rest of the message is published) and published to the
+// StateStore as one unit, errors are counted per source and kind. Runs on the datalink's decode
 // thread (or a test's); not thread-safe itself.
 #pragma once
 
@@ -32,7 +33,7 @@ class Ingest {
   void weather(std::span<const std::uint8_t> bytes, TimePoint rx);
   void flightgear(std::span<const std::uint8_t> bytes, TimePoint rx);
   void flightgear_native(std::span<const std::uint8_t> bytes, TimePoint rx);
-  void publish_checked(std::span<Sample> samples, TimePoint rx);
+  void publish_checked(std::span<Sample> samples, TimePoint rx, std::uint64_t decoder_out_of_range = 0);
   void fail(DecodeError kind);
 
   StateStore& store_;

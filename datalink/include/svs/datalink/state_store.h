@@ -7,6 +7,25 @@
 // Per value the store keeps the latest sample of every source. The snapshot
 // picks, per value, the highest-priority source whose sample is valid (falling
 // back to the best non-valid one, so a loss is visible) and records the choice.
+//
+// Plausibility (docs/protocols/README.md "Plausibility"): the range check of
+// each value is Ingest's (values.h); the rate-of-change check of the position
+// is the store's, per source, because it needs the source's last fix:
+//
+//   A fix is this source's latest latitude and longitude (both needed; a
+//   source that sends them in separate messages, as CAN does, forms a fix
+//   with each of them). It is *implausible* when it lies farther from the
+//   source's last accepted fix than an aircraft could have flown since then:
+//       great-circle distance > max(kPositionJumpFloorM, kPositionJumpMaxSpeedKt x dt)
+//   with dt the time between the two fixes' receive times. An implausible
+//   fix's latitude/longitude are stored *invalid* (so the position is not
+//   valid) and counted in SourceCounters::position_jumps. kPositionConfirmFixes
+//   successive implausible fixes that are consistent with each other (each
+//   within the same bound of the one before) confirm the new position: the
+//   last of them is stored valid, becomes the accepted fix, and
+//   position_reacquired counts it. A source's first fix is accepted as is.
+//   Source 0 ("local": the scripted flight, the free camera, tests) is the
+//   program itself and not checked; only the datalink sources are.
 #pragma once
 
 #include <array>
@@ -30,6 +49,14 @@ namespace svs::datalink {
 
 using SourceId = std::uint8_t;
 inline constexpr std::size_t kMaxSources = 16;
+
+// The position rate-of-change check (above).
+inline constexpr double kPositionJumpFloorM = 500.0;        // GNSS noise, one late datagram at low speed
+inline constexpr double kPositionJumpMaxSpeedKt = 1000.0;   // faster than anything the display serves
+inline constexpr int kPositionConfirmFixes = 3;             // consistent fixes that confirm a jump
+
+// Great-circle distance on the mean Earth sphere (R = 6,371,008.8 m), metres.
+double great_circle_m(double lat1_deg, double lon1_deg, double lat2_deg, double lon2_deg) noexcept;
 
 struct SourceConfig {
   std::string name;                // e.g. "canaerospace:can0", "gdl90:4000"
@@ -56,7 +83,9 @@ struct Sample {
 struct SourceCounters {
   std::uint64_t messages = 0;        // decoded without error
   std::uint64_t decode_errors = 0;   // sum of errors_by_kind
-  std::uint64_t range_errors = 0;    // values published as invalid by the range check
+  std::uint64_t range_errors = 0;    // values published as invalid by the range check (one per value)
+  std::uint64_t position_jumps = 0;  // fixes stored invalid by the position rate check
+  std::uint64_t position_reacquired = 0;  // jumps confirmed by kPositionConfirmFixes consistent fixes
   std::uint64_t drops = 0;           // lost before decoding (queue overflow, kernel buffer)
   std::uint64_t sequence_gaps = 0;   // messages missing according to a sequence counter
   std::uint64_t sequence_repeats = 0;
@@ -148,6 +177,7 @@ class StateStore {
 
   void count_message(SourceId source, TimePoint receive_time);
   void count_error(SourceId source, DecodeError kind);
+  void count_range_errors(SourceId source, std::uint64_t values);
   void count_drops(SourceId source, std::uint64_t n);
   void count_sequence(SourceId source, std::uint64_t gaps, std::uint64_t repeats);
 
@@ -163,11 +193,23 @@ class StateStore {
     Quality quality = Quality::kNeverReceived;
     TimePoint receive_time{};
     std::optional<TimePoint> source_time;
+    bool held_by_position_check = false;  // stored invalid by the rate check, not by its source
+  };
+  struct Fix {
+    double lat_deg = 0.0, lon_deg = 0.0;
+    TimePoint t{};
+  };
+  struct PositionCheck {
+    std::optional<double> lat_deg, lon_deg;  // latest valid components received, before the check
+    std::optional<Fix> accepted;
+    Fix last_candidate;
+    int consistent_candidates = 0;           // the run of implausible fixes consistent with each other
   };
   struct Source {
     SourceConfig config;
     SourceCounters counters;
     std::optional<TimePoint> last_receive;
+    PositionCheck position;
   };
   struct TrafficSlot {
     Gdl90Traffic report;
@@ -175,7 +217,9 @@ class StateStore {
     TimePoint receive_time{};
   };
 
-  void store_sample(SourceId source, const Sample& s, TimePoint receive_time);
+  void store_sample(SourceId source, const Sample& s, TimePoint receive_time, bool held = false);
+  // The rate check of one fix; true: plausible (or confirmed), store it valid.
+  bool check_fix(Source& src, double lat_deg, double lon_deg, TimePoint t);
 
   FreshnessLimits limits_;
   mutable std::mutex mutex_;

@@ -1,6 +1,10 @@
 // svs/datalink/xplane.h — X-Plane UDP "DATA" output: "DATA" + one byte, then
 // records of int32 index + 8 float32, little-endian. Indices we use: 3 speeds,
 // 4 Mach/VVI/g, 17 pitch/roll/headings, 18 AoA/sideslip/paths, 20 lat/lon/alt.
+// Per-field validity: a NaN/Inf in a slot we read is returned as it is (the
+// optional holds it; Ingest publishes that value invalid and counts it), one
+// in a slot we do not read is ignored; only the datagram's structure (magic,
+// length, record index) rejects it as a whole.
 #pragma once
 
 #include <cstdint>
@@ -22,6 +26,7 @@ struct XPlaneData {
   std::optional<double> lat_deg, lon_deg, alt_ft_msl, alt_ft_agl;  // index 20
   std::uint32_t records = 0;
   std::uint32_t ignored_records = 0;  // indices we do not use
+  std::uint32_t non_finite_fields = 0;  // NaN/Inf in slots we read (returned as they are)
 };
 
 Decoded<XPlaneData> xplane_decode(std::span<const std::uint8_t> datagram);
