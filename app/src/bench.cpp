@@ -464,6 +464,7 @@ std::string find_scenario(const std::string& name) {
 }
 
 Result<BenchResult> run_bench(const BenchOptions& options) {
+  install_stop_handlers();  // first: a signal during start-up still ends the bench with its report
   if (options.profile_every < 0) return make_error(ErrorCode::kConfig, "--profile-every must be 0 (never) or more");
   const std::vector<std::string> names =
       options.scenarios.empty() ? std::vector<std::string>{"default", "sim/scenarios/kauai-princeville.toml"} : options.scenarios;
@@ -502,7 +503,6 @@ Result<BenchResult> run_bench(const BenchOptions& options) {
   auto report_font = symbology::Font::load(symbology::kDefaultFontPath, 14);
   if (!report_font) return report_font.error();
 
-  install_stop_handlers();
   for (const display::RenderProfile& profile : profiles) {
     for (const sim::Scenario& sc : scenarios) {
       if (stop_requested() != 0) break;  // what ran so far is still reported

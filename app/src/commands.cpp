@@ -157,6 +157,7 @@ int command_gallery(const app::Config& cfg, const std::string& out_dir) {
 }
 
 int command_run(const app::Config& cfg) {
+  install_stop_handlers();  // first: a signal during start-up still ends the run with its summary
   auto scene = load_scene(cfg);
   if (!scene) return fail(scene.error());
   auto font = load_symbology_font(cfg);
@@ -249,7 +250,6 @@ int command_run(const app::Config& cfg) {
 
   std::optional<datalink::Position> previous_fix;
   double previous_fix_t_s = 0.0;
-  install_stop_handlers();
   for (std::int64_t k = 0; k < cfg.run.frames && stop_requested() == 0; ++k) {
     const TimePoint start = clock.begin_frame();
     // The simulator stands in for the datalink here: it publishes into the

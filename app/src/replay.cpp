@@ -89,6 +89,7 @@ std::set<std::int64_t> sheet_frames(std::int64_t frames, int count) {
 }  // namespace
 
 Result<ReplayResult> run_replay(const ReplayOptions& options) {
+  install_stop_handlers();  // first: a signal during start-up still ends the replay with its stats
   const TimePoint wall0 = Clock::now();
   auto loaded = sim::load_scenario(options.scenario);
   if (!loaded) return loaded.error();
@@ -209,7 +210,6 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   std::uint64_t sent_total = 0;
   std::vector<std::string> previous_failures;
   const bool show_progress = options.progress && ::isatty(STDERR_FILENO) == 1;
-  install_stop_handlers();
   std::int64_t frames_done = 0;
   for (std::int64_t k = 0; k < frames && stop_requested() == 0; ++k, ++frames_done) {
     const double t = static_cast<double>(k) * period_s;
@@ -340,6 +340,8 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
     s.messages = src.counters.messages;
     s.decode_errors = src.counters.decode_errors;
     s.drops = src.counters.drops;
+    s.range_errors = src.counters.range_errors;
+    s.position_jumps = src.counters.position_jumps;
     s.garbage_injected = ch.garbage;
     errors += s.decode_errors;
     garbage += ch.garbage;
@@ -384,7 +386,8 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
     j += std::string(i ? ",\n" : "\n") + "    {\"name\": " + display::json_string(s.name) + ", \"sent\": " + std::to_string(s.sent) +
          ", \"received\": " + std::to_string(s.received) + ", \"messages\": " + std::to_string(s.messages) +
          ", \"decode_errors\": " + std::to_string(s.decode_errors) + ", \"garbage_injected\": " + std::to_string(s.garbage_injected) +
-         ", \"drops\": " + std::to_string(s.drops) + "}";
+         ", \"drops\": " + std::to_string(s.drops) + ", \"range_errors\": " + std::to_string(s.range_errors) +
+         ", \"position_jumps\": " + std::to_string(s.position_jumps) + "}";
   }
   j += "\n  ],\n";
   j += "  \"unexplained_decode_errors\": " + std::to_string(result.unexplained_decode_errors) + ",\n";

@@ -12,7 +12,7 @@ set(svs_signal_dir ${CMAKE_CURRENT_BINARY_DIR}/signal)
 file(MAKE_DIRECTORY ${svs_signal_dir})
 add_test(NAME Svs.RunStoppedBySigtermWritesItsTiming
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_stop_signal.sh $<TARGET_FILE:svs> ${svs_signal_dir}/run TERM
-          run --frames 100000 --capture-every 0)
+          run --frames 100000 --capture-every 100000)
 add_test(NAME Svs.ReplayStoppedBySigintWritesItsStats
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_stop_signal.sh $<TARGET_FILE:svs> ${svs_signal_dir}/replay INT
           replay default --size 160x120)

@@ -14,9 +14,14 @@ case "$1" in
 esac
 "$svs" "$@" "$outflag" "$out" >"$out/stdout.txt" 2>"$out/stderr.txt" &
 pid=$!
-# Rendering has started when the program has printed its first line (run) or
-# opened its GL session (replay logs nothing at warn level): wait a little.
-sleep 4
+# Rendering has started when the first frame is written (both write frame 0):
+# wait for it, however loaded the machine (a background job of a
+# non-interactive shell ignores SIGINT until the program installs its handler).
+for _ in $(seq 600); do
+  ls "$out" | grep -q '^frame[-_]00000.png$' && break
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.1
+done
 kill -"$sig" "$pid"
 wait "$pid"
 rc=$?

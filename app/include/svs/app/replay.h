@@ -44,6 +44,7 @@ struct LatencyStats {
 struct ReplaySource {
   std::string name;
   std::uint64_t sent = 0, received = 0, messages = 0, decode_errors = 0, drops = 0, garbage_injected = 0;
+  std::uint64_t range_errors = 0, position_jumps = 0;  // the datalink's plausibility checks (values made invalid)
 };
 
 // What one frame showed (for the failure tests and stats).
