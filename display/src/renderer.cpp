@@ -95,8 +95,16 @@ struct Renderer::Impl {
   bool steps_wanted_fused = false;
   bool steps_fused_ok = true;  // false after a fused shader failed to build
   void build_steps();
-  gl::Program present_program;
-  gl::VertexArray fullscreen_vao;
+  // This frame's post chain as data: each enabled step with the colour it
+  // reads and the framebuffer it writes. Steps alternate between the two
+  // colour targets; the last writes the output framebuffer (no copy pass).
+  struct Scheduled {
+    const Step* step = nullptr;
+    GLuint input = 0;
+    GLuint framebuffer = 0;
+    bool writes_output = false;
+  };
+  std::vector<Scheduled> schedule(const RenderSettings& settings) const;
   RenderSettings settings;
   terrain::Geodetic scene_origin;
   // Atmosphere tables and what they were built for.
@@ -160,6 +168,23 @@ void Renderer::Impl::build_steps() {
     steps.push_back({p, nullptr});
   }
   flush();
+}
+
+std::vector<Renderer::Impl::Scheduled> Renderer::Impl::schedule(const RenderSettings& s) const {
+  std::vector<const Step*> on;
+  for (const Step& step : steps) {
+    if (step.fused ? step.fused->any_enabled(s) : step.single->enabled(s)) on.push_back(&step);
+  }
+  const GBuffer& g = *gbuffer;
+  std::vector<Scheduled> out;
+  GLuint input = g.colour_texture(1);  // the G-buffer pass's colour
+  for (std::size_t i = 0; i < on.size(); ++i) {
+    const bool last = i + 1 == on.size();
+    const int target = static_cast<int>(i % 2);  // 0, 1, 0, ...: never the target being read
+    out.push_back({on[i], input, last ? g.output_framebuffer() : g.colour_framebuffer(target), last});
+    input = g.colour_texture(target);
+  }
+  return out;
 }
 
 // One frame of chunked LOD into the bound G-buffer: select against the camera,
@@ -240,10 +265,6 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Platform& platform, int width
     const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
     if (e != nullptr && std::string_view(e) == "GL_EXT_disjoint_timer_query") impl->timer_queries = true;
   }
-  auto present = gl::build_program("fullscreen.vert", "present.frag");
-  if (!present) return present.error();
-  impl->present_program = std::move(*present);
-  impl->fullscreen_vao = gl::make_vertex_array();
   if (Status s = gl::check("renderer setup"); !s) return s.error();
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
@@ -378,75 +399,48 @@ Result<RenderStats> Renderer::render(const FrameView& view) {
     }
     if (prepared) lap("half-resolution");
   }
-  // Where the post-processed colour is: -1 nothing yet, 0/1 a colour target,
-  // kOutputTarget the output framebuffer.
-  constexpr int kOutputTarget = 2;
-  int source = -1;
+  // The post chain, scheduled as data for this frame (Impl::schedule).
+  std::vector<Impl::Scheduled> chain;
   if (draw_terrain) {
     if (m.steps_order != settings.order || m.steps_wanted_fused != settings.fuse_passes || m.steps.empty()) {
       m.build_steps();
     }
-    auto on = [&](const Impl::Step& step) {
-      return step.fused ? step.fused->any_enabled(settings) : step.single->enabled(settings);
-    };
-    // The last step writes the output framebuffer itself: no copy pass after it.
-    std::size_t last = m.steps.size();
-    for (std::size_t i = 0; i < m.steps.size(); ++i) {
-      if (on(m.steps[i])) last = i;
-    }
-    for (std::size_t i = 0; i < m.steps.size(); ++i) {
-      const Impl::Step& step = m.steps[i];
-      if (!on(step)) continue;
-      const int target = i == last ? kOutputTarget : (source == 0 ? 1 : 0);
-      if (target == kOutputTarget) {
-        glBindFramebuffer(GL_FRAMEBUFFER, g.output_framebuffer());
-        glClear(GL_DEPTH_BUFFER_BIT);  // the full-screen pass writes every colour pixel
-      } else {
-        glBindFramebuffer(GL_FRAMEBUFFER, g.colour_framebuffer(target));
-      }
-      const GLuint input = source < 0 ? g.colour_texture(1) : g.colour_texture(source);
-      if (step.fused) {
-        if (Status st = step.fused->run(frame, input); !st) {
-          // Correct either way: the passes one by one are what the fused shader equals.
-          spdlog::warn("post passes not fused, run one by one from now on: {}", st.error().message);
-          m.steps_fused_ok = false;
-          m.steps_order.clear();  // rebuilt unfused next frame
-          for (PostPass* p : step.fused->passes()) {
-            if (!p->enabled(settings)) continue;
-            p->run(frame, input);
-          }
-        }
-      } else {
-        step.single->run(frame, input);
-      }
-      source = target;
-      if (settings.profile_passes) lap(step.fused ? step.fused->label(settings).c_str() : step.single->name());
-    }
+    chain = m.schedule(settings);
   }
+  for (const Impl::Scheduled& run : chain) {
+    glBindFramebuffer(GL_FRAMEBUFFER, run.framebuffer);
+    if (run.writes_output) glClear(GL_DEPTH_BUFFER_BIT);  // the full-screen pass writes every colour pixel
+    const Impl::Step& step = *run.step;
+    if (step.fused) {
+      if (Status st = step.fused->run(frame, run.input); !st) {
+        // Correct either way: the passes one by one are what the fused shader equals.
+        spdlog::warn("post passes not fused, run one by one from now on: {}", st.error().message);
+        m.steps_fused_ok = false;
+        m.steps_order.clear();  // rebuilt unfused next frame
+        for (PostPass* p : step.fused->passes()) {
+          if (!p->enabled(settings)) continue;
+          p->run(frame, run.input);
+        }
+      }
+    } else {
+      step.single->run(frame, run.input);
+    }
+    if (settings.profile_passes) lap(step.fused ? step.fused->label(settings).c_str() : step.single->name());
+  }
+  const bool post_drawn = !chain.empty();  // the last step wrote the output framebuffer
 
   // Output: the post-processed colour (or black when terrain is removed), then symbology.
   glBindFramebuffer(GL_FRAMEBUFFER, g.output_framebuffer());
   glViewport(0, 0, g.width(), g.height());
-  if (source != kOutputTarget) {
+  if (!post_drawn) {
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
-  if (source >= 0 && source != kOutputTarget) {
-    glUseProgram(m.present_program.get());
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, g.colour_texture(source));
-    glUniform1i(gl::uniform(m.present_program, "u_colour"), 0);
-    glDisable(GL_DEPTH_TEST);
-    glBindVertexArray(m.fullscreen_vao.get());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
-  }
-  if (source >= 0 && source != kOutputTarget) lap("present");
-  if (source >= 0) {  // the conformal layers go with the terrain when it is removed
+  if (post_drawn) {  // the conformal layers go with the terrain when it is removed
     stats.layer_triangles = m.layers->draw(frame);
     lap("layers");
   }
-  if (source >= 0) {  // weather arrows and storm cells, then the lens over the finished 3D image
+  if (post_drawn) {  // weather arrows and storm cells, then the lens over the finished 3D image
     stats.weather_glyphs = m.weather->draw_volumes(frame);
     stats.weather_cells = m.weather->cells_drawn();
     lap("weather 3D");
