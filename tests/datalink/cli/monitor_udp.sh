@@ -7,9 +7,14 @@ svs=$1
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 port=$(( 42000 + RANDOM % 2000 ))
-"$svs" monitor --udp "xplane:$port" --bind 127.0.0.1 --for 4 --interval 0.5 >"$out/lines" 2>"$out/err" &
+"$svs" monitor --udp "xplane:$port" --bind 127.0.0.1 --for 6 --interval 0.5 >"$out/lines" 2>"$out/err" &
 pid=$!
-sleep 0.5
+# The port is bound once the first line is out (a sanitizer build on a loaded
+# machine can take seconds to start; datagrams sent before are lost).
+for _ in $(seq 100); do
+  [[ -s "$out/lines" ]] && break
+  sleep 0.1
+done
 record17='\x11\x00\x00\x00\x00\x00\xa0\x40\x00\x00\x20\x41\x00\x00\xb4\x42\x00\x00\x70\xc4\x00\x00\x70\xc4\x00\x00\x70\xc4\x00\x00\x70\xc4\x00\x00\x70\xc4'
 # Keep sending for 1.5 s so a slow start (sanitizer builds) still receives some.
 for _ in $(seq 15); do
