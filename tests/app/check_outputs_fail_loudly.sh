@@ -11,10 +11,20 @@ set -u
 svs=$1 out=$2
 rm -rf "$out"; mkdir -p "$out"
 port=$(( 42000 + $$ % 5000 ))
+# Waits (up to 30 s: sanitizer builds on a loaded machine start slowly) until
+# something is bound to the UDP port.
+wait_bound() {
+  hex=$(printf '%04X' "$1")
+  for _ in $(seq 300); do
+    grep -qi ":$hex " /proc/net/udp /proc/net/udp6 2>/dev/null && return 0
+    sleep 0.1
+  done
+  echo "FAIL: nothing bound UDP port $1 within 30 s"; exit 1
+}
 
-"$svs" monitor --udp "xplane:$port" --for 20 >"$out/monitor.txt" 2>&1 &
+"$svs" monitor --udp "xplane:$port" --for 60 >"$out/monitor.txt" 2>&1 &
 holder=$!
-sleep 1
+wait_bound "$port"
 "$svs" record --udp "xplane:$port" --for 1 --out-dir "$out/rec1" >"$out/record1.txt" 2>&1
 rc=$?
 kill "$holder" 2>/dev/null; wait "$holder" 2>/dev/null
@@ -25,7 +35,7 @@ grep -q "held by pid $holder (svs)" "$out/record1.txt" || { echo "FAIL: the hold
 # 2. 32 KiB of file at most; the sender writes far more.
 ( trap '' XFSZ; ulimit -f 64; exec "$svs" record --udp "xplane:$port" --for 3 --out-dir "$out/rec2" ) >"$out/record2.txt" 2>&1 &
 rec=$!
-sleep 1
+wait_bound "$port"
 python3 - "$port" <<'PY'
 import socket, sys, time
 s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
