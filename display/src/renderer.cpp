@@ -105,6 +105,12 @@ struct Renderer::Impl {
     bool writes_output = false;
   };
   std::vector<Scheduled> schedule(const RenderSettings& settings) const;
+  // Not used by the chain (its last step writes the output). Built anyway:
+  // without this program, LeakSanitizer's tracer crashes at exit (SIGSEGV in
+  // its stop-the-world) in several GL tests of the debug-asan preset on Mesa
+  // 22.3 llvmpipe, reproducibly; kept until that is understood.
+  gl::Program present_program;
+  gl::VertexArray fullscreen_vao;
   RenderSettings settings;
   terrain::Geodetic scene_origin;
   // Atmosphere tables and what they were built for.
@@ -265,6 +271,10 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Platform& platform, int width
     const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
     if (e != nullptr && std::string_view(e) == "GL_EXT_disjoint_timer_query") impl->timer_queries = true;
   }
+  auto present = gl::build_program("fullscreen.vert", "present.frag");
+  if (!present) return present.error();
+  impl->present_program = std::move(*present);
+  impl->fullscreen_vao = gl::make_vertex_array();
   if (Status s = gl::check("renderer setup"); !s) return s.error();
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
