@@ -21,7 +21,6 @@
 #include "svs/datalink/state_store.h"
 #include "svs/display/camera.h"
 #include "svs/display/degrade.h"
-#include "svs/display/display_health.h"
 #include "svs/display/frame_clock.h"
 #include "svs/app/interactive.h"
 #include "svs/app/gallery.h"

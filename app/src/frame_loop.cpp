@@ -113,9 +113,8 @@ Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const 
     if (in.weather_grid || in.hazards) weather_ = {in.weather_grid, in.hazards};
   }
   if (in.pose) camera_.set_pose(*in.pose);
-  const bool was_outside = state_.outside_terrain;
   keep_mesh_around_eye();
-  if (state_.outside_terrain != was_outside) add_display_state(out.inputs.pfd, state_);  // shown from this frame
+  add_display_state(out.inputs.pfd, state_);  // again: leaving or regaining the terrain shows from this frame
   const symbology::Overlay overlay = pfd_overlay(camera_, in.pfd, font_);
   out.inputs_done = Clock::now();
   out.terrain_drawn = in.pose.has_value() && frame.svs_enabled;

@@ -23,7 +23,6 @@
 #include "svs/datalink/state_store.h"
 #include "svs/datalink/transport.h"
 #include "svs/display/camera.h"
-#include "svs/display/display_health.h"
 #include "svs/display/frame_clock.h"
 #include "svs/display/renderer.h"
 #include "svs/sim/simulator.h"
