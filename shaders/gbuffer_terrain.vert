@@ -15,7 +15,10 @@ layout(location = 6) in vec4 a_horizon_1;    // sin(horizon) S, SW, W, NW
 
 uniform mat4 u_view_projection;   // rotation-only view (eye at origin) * projection
 uniform vec3 u_origin_minus_eye;  // metres, scene ENU
-uniform float u_sun_azimuth_rad;
+// The horizon map in the sun's azimuth: weights of the 8 stored sines (two
+// neighbours, linear between them; terrain_pass.h sun_sector_weights).
+uniform vec4 u_sun_weights_0;
+uniform vec4 u_sun_weights_1;
 
 out vec3 v_normal;
 out float v_height_m;
@@ -33,11 +36,9 @@ void main() {
   // The horizon map's two linear terms per vertex: interpolating them equals
   // interpolating all 8 sines and combining per pixel, with 6 fewer varyings
   // (llvmpipe's fragment stage pays for each). The non-linear steps stay per pixel.
-  float sines[8] = float[8](a_horizon_0.x, a_horizon_0.y, a_horizon_0.z, a_horizon_0.w,
-                            a_horizon_1.x, a_horizon_1.y, a_horizon_1.z, a_horizon_1.w);
-  float sector = u_sun_azimuth_rad / (6.28318530718 / 8.0);
-  int i0 = int(floor(sector)) & 7;
-  v_horizon = vec2(mix(sines[i0], sines[(i0 + 1) & 7], fract(sector)),
+  // Weights rather than an array indexed by the sector: llvmpipe would spill
+  // the array to memory and gather from it per vertex.
+  v_horizon = vec2(dot(a_horizon_0, u_sun_weights_0) + dot(a_horizon_1, u_sun_weights_1),
                    (dot(a_horizon_0, vec4(0.25)) + dot(a_horizon_1, vec4(0.25))) * 0.5);
   gl_Position = u_view_projection * vec4(v_eye_relative, 1.0);
 }

@@ -29,6 +29,8 @@ uniform int u_coarser_edges;
 uniform int u_finer_edges;
 uniform int u_morph;
 uniform float u_sun_azimuth_rad;
+uniform vec4 u_sun_weights_0;  // as gbuffer_terrain.vert
+uniform vec4 u_sun_weights_1;
 
 out vec3 v_normal;
 out float v_height_m;
@@ -67,11 +69,7 @@ void main() {
   v_horizon_1 = sin(a_horizon_1 * kHalfPi);
   v_ambient_occlusion = a_ambient_occlusion;
   // The deferred path's per-vertex horizon terms (as gbuffer_terrain.vert).
-  float sines[8] = float[8](v_horizon_0.x, v_horizon_0.y, v_horizon_0.z, v_horizon_0.w,
-                            v_horizon_1.x, v_horizon_1.y, v_horizon_1.z, v_horizon_1.w);
-  float sector = u_sun_azimuth_rad / (6.28318530718 / 8.0);
-  int i0 = int(floor(sector)) & 7;
-  v_horizon = vec2(mix(sines[i0], sines[(i0 + 1) & 7], fract(sector)),
+  v_horizon = vec2(dot(v_horizon_0, u_sun_weights_0) + dot(v_horizon_1, u_sun_weights_1),
                    (dot(v_horizon_0, vec4(0.25)) + dot(v_horizon_1, vec4(0.25))) * 0.5);
   gl_Position = u_view_projection * vec4(eye_relative, 1.0);
 }

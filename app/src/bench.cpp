@@ -292,6 +292,9 @@ Result<BenchRun> bench_one(const sim::Scenario& sc, const display::RenderProfile
                        {"finish", median(finish_ms)},
                        {"coverage", median(coverage_ms)}};
   run.remeshes = loop.remeshes();
+  run.scene_scale_mean = loop.scene_scale().mean();
+  run.scene_scale_min = loop.scene_scale().min;
+  run.scale_changes = loop.degrade().scale_changes();
   run.degrade_events = loop.degrade().events();
   run.final_level = loop.degrade().level();
   run.max_level = options.degrade ? loop.degrade().max_level() : 0;
@@ -344,6 +347,8 @@ std::string bench_json(const BenchResult& r, const BenchOptions& options) {
       j += in + "\"cpu_median_ms\": " + pairs_json(run.cpu_median_ms) + ",\n";
       j += in + "\"terrain\": " + display::json_string(run.terrain) + ", \"tau_px\": " + json_number(run.tau_px) +
            ", \"tau_max_px\": " + json_number(run.tau_max_px) + ",\n";
+      j += in + "\"scene_scale\": {\"mean\": " + json_number(run.scene_scale_mean) + ", \"min\": " +
+           json_number(run.scene_scale_min) + ", \"changes\": " + std::to_string(run.scale_changes) + "},\n";
       j += in + "\"degrade_final_level\": " + std::to_string(run.final_level) + ", \"degrade_max_level\": " +
            std::to_string(run.max_level) + ",\n";
       j += in + "\"degrade_events\": [";
@@ -394,6 +399,8 @@ void print_tables(const BenchResult& r, const BenchOptions& options) {
       } else {
         std::printf("\n  %s: terrain grid mesh (its screen-space error is not bounded)", run->scenario.c_str());
       }
+      std::printf("\n  %s: scene scale mean %.3f, min %.2f (%llu changes)", run->scenario.c_str(), run->scene_scale_mean,
+                  run->scene_scale_min, static_cast<unsigned long long>(run->scale_changes));
       std::printf("\n  %s: %llu messages sent, %llu received, %llu dropped, %llu latency samples, %zu remeshes\n",
                   run->scenario.c_str(), static_cast<unsigned long long>(run->messages_sent),
                   static_cast<unsigned long long>(run->received), static_cast<unsigned long long>(run->drops),

@@ -372,14 +372,16 @@ int command_run(const app::Config& cfg) {
     std::printf("svs run: %llu frames outside the terrain database (TERRAIN UNAVAILABLE)\n",
                 static_cast<unsigned long long>(loop.frames_outside_terrain()));
   }
-  char numbers[320];
+  char numbers[448];
   std::snprintf(numbers, sizeof numbers,
                 "\"width_px\": %lld, \"height_px\": %lld, \"triangles\": %zu, \"stride\": %d, \"remeshes\": %zu, "
-                "\"frames_outside_terrain\": %llu, \"discrete_errors\": %zu, \"display_cautions\": %llu",
+                "\"frames_outside_terrain\": %llu, \"discrete_errors\": %zu, \"display_cautions\": %llu, "
+                "\"scene_scale\": {\"mean\": %.4f, \"min\": %.4f, \"changes\": %llu}",
                 static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
                 scene->mesh.triangle_count(), scene->mesh.stride, loop.remeshes(),
                 static_cast<unsigned long long>(loop.frames_outside_terrain()), discrete_errors,
-                static_cast<unsigned long long>(loop.health().cautions_raised()));
+                static_cast<unsigned long long>(loop.health().cautions_raised()), loop.scene_scale().mean(),
+                loop.scene_scale().min, static_cast<unsigned long long>(loop.degrade().scale_changes()));
   std::string events = "[";
   for (const display::DegradeEvent& e : loop.degrade().events()) {
     char event[256];

@@ -434,6 +434,15 @@ void add_render_fields(std::vector<ConfigField>& f) {
                       [](auto& c) -> auto& { return c.render.profile_passes; }));
   f.push_back(boolean("passes", "fuse", "", "run consecutive pointwise passes as one generated shader (same image, faster)",
                       [](auto& c) -> auto& { return c.render.fuse_passes; }));
+  f.push_back(choice<FramePath>("passes", "frame", "",
+                                "forward: the terrain shades itself, lean targets, dynamic resolution; deferred: the "
+                                "G-buffer and the post chain at full size (depth of field and volumetric light need it "
+                                "and switch to it)",
+                                {{"forward", FramePath::kForward}, {"deferred", FramePath::kDeferred}},
+                                [](auto& c) -> auto& { return c.render.frame; }));
+  f.push_back(number("passes", "upscale_sharpness", "", 0.0, 1.0,
+                     "unsharp mask of the forward frame's upscale when the scene is drawn below the output size",
+                     [](auto& c) -> auto& { return c.render.upscale_sharpness; }));
 }
 
 // [weather]: the weather layers (docs/rendering.md "Weather").
@@ -644,6 +653,26 @@ void add_degrade_fields(std::vector<ConfigField>& f) {
                      [](auto& c) -> auto& { return c.degrade.tau_step; }));
   f.push_back(number("degrade", "tau_cap_px", "", 0.25, 16.0, "the \"tau\" steps never raise the bound above this, pixels",
                      [](auto& c) -> auto& { return c.degrade.tau_cap_px; }));
+  f.push_back(boolean("degrade", "dynamic_scale", "",
+                      "lower the 3D scene's resolution (forward frame) before shedding any cue, raise it with headroom",
+                      [](auto& c) -> auto& { return c.degrade.dynamic_scale; }));
+  f.push_back(number("degrade", "scale_min", "", 0.25, 1.0, "the scene's lowest linear scale of the output",
+                     [](auto& c) -> auto& { return c.degrade.scale_min; }));
+  f.push_back(number("degrade", "scale_max", "", 0.25, 1.0,
+                     "the scene's highest scale, where it starts, and the fixed scale where the policy does not run "
+                     "(svs replay)",
+                     [](auto& c) -> auto& { return c.degrade.scale_max; }));
+  f.push_back(number("degrade", "scale_step", "", 0.01, 0.5, "the scale moves in steps of this",
+                     [](auto& c) -> auto& { return c.degrade.scale_step; }));
+  f.push_back(number("degrade", "scale_aim", "", 0.1, 1.0,
+                     "a long frame lowers the scale so the next takes about this fraction of the period",
+                     [](auto& c) -> auto& { return c.degrade.scale_aim; }));
+  f.push_back(number("degrade", "scale_raise_below", "", 0.05, 1.0,
+                     "a frame under this fraction of the period counts towards raising the scale",
+                     [](auto& c) -> auto& { return c.degrade.scale_raise_below; }));
+  f.push_back(integer("degrade", "scale_raise_after", "", 1, 1000000,
+                      "frames in a row under scale_raise_below that raise the scale one step",
+                      [](auto& c) -> auto& { return c.degrade.scale_raise_after; }));
 }
 
 std::vector<ConfigField> make_fields() {

@@ -54,6 +54,7 @@ display::FrameView FrameLoop::view(const symbology::Overlay* overlay, bool draw_
   v.overlay = overlay;
   v.draw_terrain = draw_terrain;
   v.lod_tau_px = policy_.tau_px();
+  v.scene_scale = policy_.scene_scale();
   v.traffic = traffic_;
   v.weather_grid = weather_.grid;
   v.hazards = weather_.hazards;
@@ -124,6 +125,7 @@ Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const 
   renderer_.finish();
   out.finished = Clock::now();
   out.stats = std::move(*stats);
+  if (!frame.profile) scale_.add(out.stats.scene_scale);
   return out;
 }
 

@@ -213,8 +213,11 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   for (std::int64_t k = 0; k < frames && stop_requested() == 0; ++k, ++frames_done) {
     const double t = static_cast<double>(k) * period_s;
     if (show_progress && (k % 15 == 0 || k + 1 == frames)) {
-      std::fprintf(stderr, "\r  frame %lld of %lld, t = %.1f s of %.1f s ", static_cast<long long>(k + 1),
-                   static_cast<long long>(frames), t, duration);
+      // Frames done and the time left at the rate so far (against the scenario's own length).
+      const double spent_s = seconds_between(wall0, Clock::now());
+      const double eta_s = k > 0 ? spent_s / static_cast<double>(k) * static_cast<double>(frames - k) : 0.0;
+      std::fprintf(stderr, "\r  frame %lld of %lld, t = %.1f s of %.1f s, %.0f s elapsed, ETA %.0f s ",
+                   static_cast<long long>(k + 1), static_cast<long long>(frames), t, duration, spent_s, eta_s);
       if (k + 1 == frames) std::fputc('\n', stderr);
     }
     // 1. The simulator's messages for this slot go out over the real sockets,
@@ -373,6 +376,8 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   j += "  \"frame_ms\": {\"p50\": " + json_number(result.p50_ms) + ", \"p99\": " + json_number(result.p99_ms) +
        ", \"max\": " + json_number(result.max_ms) + ", \"mean\": " + json_number(result.mean_ms) + "},\n";
   j += "  \"over_budget_frames\": " + std::to_string(result.over_budget) + ",\n";
+  j += "  \"scene_scale\": {\"mean\": " + json_number(loop.scene_scale().mean()) + ", \"min\": " +
+       json_number(loop.scene_scale().min) + "},\n";
   j += "  \"latency_ms\": {\"p50\": " + json_number(result.latency.p50_ms) + ", \"p99\": " + json_number(result.latency.p99_ms) +
        ", \"max\": " + json_number(result.latency.max_ms) + ", \"samples\": " + std::to_string(result.latency.samples) +
        ", \"bound_p99\": " + json_number(latency_bound_ms) + "},\n";

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "svs/display/pass_registry.h"
@@ -48,7 +49,7 @@ void shed(const std::string& name, RenderSettings& s) {
 DegradePolicy::DegradePolicy(DegradeSettings settings, double period_s, const RenderSettings& base, double tau_px,
                              bool has_lod)
     : settings_(std::move(settings)), period_ms_(period_s * 1000.0), has_lod_(has_lod), base_(base), base_tau_px_(tau_px),
-      current_(base), tau_px_(tau_px) {
+      current_(base), tau_px_(tau_px), scale_(std::clamp(settings_.scale_max, 0.25, 1.0)) {
   assert(period_s > 0.0);
   rebuild();
 }
@@ -90,6 +91,28 @@ void DegradePolicy::apply() {
 
 bool DegradePolicy::record(std::uint64_t frame, double t_s, double frame_ms) {
   if (!settings_.enabled) return false;
+  if (settings_.dynamic_scale && settings_.scale_step > 0.0) {
+    const double step = settings_.scale_step;
+    const double floor_scale = std::min(std::max(settings_.scale_min, 0.25), scale_);
+    const double ceiling = std::clamp(settings_.scale_max, floor_scale, 1.0);
+    if (frame_ms > settings_.shed_above * period_ms_ && scale_ > floor_scale + 1e-9) {
+      // Per-pixel cost goes as the scale squared: aim the next frame at scale_aim of the period.
+      const double wanted = scale_ * std::sqrt(settings_.scale_aim * period_ms_ / frame_ms);
+      const double stepped = std::floor(wanted / step + 1e-6) * step;  // whole steps: a few target sizes
+      scale_ = std::max(floor_scale, std::min(stepped, scale_ - step));
+      ++scale_changes_;
+      scale_under_in_a_row_ = 0;
+      over_in_a_row_ = 0;
+      under_in_a_row_ = 0;
+      return false;  // no cue is shed while the scale can still come down
+    }
+    scale_under_in_a_row_ = frame_ms < settings_.scale_raise_below * period_ms_ ? scale_under_in_a_row_ + 1 : 0;
+    if (level_ == 0 && scale_ < ceiling - 1e-9 && scale_under_in_a_row_ >= settings_.scale_raise_after) {
+      scale_ = std::min(ceiling, scale_ + step);
+      ++scale_changes_;
+      scale_under_in_a_row_ = 0;
+    }
+  }
   if (frame_ms > settings_.shed_above * period_ms_) {
     ++over_in_a_row_;
     under_in_a_row_ = 0;

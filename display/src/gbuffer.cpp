@@ -70,17 +70,6 @@ Result<GBuffer> GBuffer::create(int w, int h) {
     if (Status s = complete("half-resolution", g.half_width(), g.half_height()); !s) return s.error();
   }
 
-  g.output_fbo_ = gl::make_framebuffer();
-  g.output_colour_ = gl::make_renderbuffer();
-  g.output_depth_ = gl::make_renderbuffer();
-  glBindRenderbuffer(GL_RENDERBUFFER, g.output_colour_.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.output_depth_.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.output_fbo_.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.output_colour_.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.output_depth_.get());
-  if (Status s = complete("output", w, h); !s) return s.error();
   return g;
 }
 

@@ -1,5 +1,5 @@
-// The G-buffer and the post-processing colour targets (layout in
-// shaders/common/gbuffer.glsl), plus the output framebuffer the frame ends in.
+// The deferred frame's G-buffer and post-processing colour targets (layout in
+// shaders/common/gbuffer.glsl). The output framebuffer is the renderer's.
 #pragma once
 
 #include <array>
@@ -33,9 +33,6 @@ class GBuffer {
   GLuint half_texture(int i) const { return half_[static_cast<std::size_t>(i)].get(); }
   GLuint half_framebuffer(int i) const { return half_fbo_[static_cast<std::size_t>(i)].get(); }
 
-  // RGBA8 output (what is read back or blitted to a window).
-  GLuint output_framebuffer() const { return output_fbo_.get(); }
-
  private:
   int width_ = 0, height_ = 0;
   gl::Framebuffer fbo_;
@@ -45,9 +42,6 @@ class GBuffer {
   std::array<gl::Framebuffer, 2> colour_fbo_;
   std::array<gl::Texture, 2> half_;
   std::array<gl::Framebuffer, 2> half_fbo_;
-  gl::Framebuffer output_fbo_;
-  gl::Renderbuffer output_colour_;
-  gl::Renderbuffer output_depth_;
 };
 
 }  // namespace svs::display

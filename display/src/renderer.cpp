@@ -11,6 +11,7 @@
 
 #include "gbuffer.h"
 #include "gl/gl_objects.h"
+#include "passes/forward_frame.h"
 #include "passes/fused_pass.h"
 #include "passes/geo_layers.h"
 #include "passes/overlay_pass.h"
@@ -62,7 +63,17 @@ glm::vec3 sun_direction(const ShadingSettings& s) {
 
 struct Renderer::Impl {
   Platform* platform = nullptr;
-  std::optional<GBuffer> gbuffer;
+  int width = 0, height = 0;  // the output's
+  // RGBA8 output (what is read back or blitted to a window) and its depth.
+  gl::Framebuffer output_fbo;
+  gl::Renderbuffer output_colour, output_depth;
+  GLuint output_framebuffer() const { return output_fbo.get(); }
+  std::unique_ptr<ForwardFrame> forward_frame;
+  bool forward_ok = true;             // false after a forward shader failed: deferred from then on
+  const SceneTargets* last_forward = nullptr;  // the last forward frame's targets (read_gbuffer)...
+  ViewRays last_rays;                          // ...and its view rays
+  bool last_was_forward = false;
+  std::optional<GBuffer> gbuffer;     // the deferred frame's, made on first use
   std::optional<TerrainPass> terrain;
   // Chunked LOD (set_terrain_pyramid); when present it replaces the grid mesh.
   struct Lod {
@@ -76,7 +87,60 @@ struct Renderer::Impl {
     std::size_t failures_total = 0;
   };
   std::unique_ptr<Lod> lod;
-  void draw_lod(const Camera& camera, double eye_height_m, RenderStats& stats);
+  void draw_lod(const Camera& camera, double eye_height_m, RenderStats& stats, GLuint program = 0,
+                const std::function<void(GLuint)>& extra_uniforms = {});
+  // Per-section profiling (RenderSettings::profile_passes): a glFinish and the
+  // wall time after each section, and GL_EXT_disjoint_timer_query's time where
+  // the driver has it.
+  class Laps {
+   public:
+    Laps(Impl& m, RenderStats& stats, bool gpu, bool on) : m_(m), stats_(stats), gpu_(gpu), on_(on) { begin(); }
+    void lap(const char* name) {
+      if (!on_) return;
+      if (gpu_) {
+        glEndQuery(kTimeElapsed);
+        sections_.emplace_back(name, m_.query_pool[next_++]);
+      }
+      glFinish();
+      const TimePoint now = Clock::now();
+      stats_.pass_ms.emplace_back(name, seconds_between(mark_, now) * 1000.0);
+      mark_ = now;
+      begin();
+    }
+    void finish() {
+      if (!gpu_) return;
+      glEndQuery(kTimeElapsed);  // the one lap() began after the last section
+      GLint disjoint = 0;
+      glGetIntegerv(kGpuDisjoint, &disjoint);
+      if (disjoint != 0) return;  // a disjoint operation (e.g. a clock change) voids every result
+      for (const auto& [name, q] : sections_) {
+        GLuint ns = 0;
+        glGetQueryObjectuiv(q, GL_QUERY_RESULT, &ns);  // available: lap() finished the frame
+        stats_.pass_gpu_ms.emplace_back(name, static_cast<double>(ns) / 1.0e6);
+      }
+    }
+
+   private:
+    void begin() {
+      if (!gpu_) return;
+      if (next_ == m_.query_pool.size()) {
+        GLuint q = 0;
+        glGenQueries(1, &q);
+        m_.query_pool.push_back(q);
+      }
+      glBeginQuery(kTimeElapsed, m_.query_pool[next_]);
+    }
+    Impl& m_;
+    RenderStats& stats_;
+    bool gpu_, on_;
+    TimePoint mark_ = Clock::now();
+    std::vector<std::pair<std::string, GLuint>> sections_;
+    std::size_t next_ = 0;
+  };
+  Status render_forward(const FrameView& view, FrameContext& frame, const std::vector<PostPass*>& enabled,
+                        RenderStats& stats, Laps& laps);
+  Status render_deferred(const FrameView& view, FrameContext& frame, RenderStats& stats, Laps& laps);
+  void draw_scene_layers(const FrameContext& frame, GLuint scene_fbo, RenderStats& stats, Laps& laps);
   std::optional<OverlayPass> overlay;
   std::optional<TerrainCoveragePass> coverage;
   std::unique_ptr<GeoLayers> layers;  // trajectory, runways, traffic
@@ -187,7 +251,7 @@ std::vector<Renderer::Impl::Scheduled> Renderer::Impl::schedule(const RenderSett
   for (std::size_t i = 0; i < on.size(); ++i) {
     const bool last = i + 1 == on.size();
     const int target = static_cast<int>(i % 2);  // 0, 1, 0, ...: never the target being read
-    out.push_back({on[i], input, last ? g.output_framebuffer() : g.colour_framebuffer(target), last});
+    out.push_back({on[i], input, last ? output_framebuffer() : g.colour_framebuffer(target), last});
     input = g.colour_texture(target);
   }
   return out;
@@ -195,7 +259,8 @@ std::vector<Renderer::Impl::Scheduled> Renderer::Impl::schedule(const RenderSett
 
 // One frame of chunked LOD into the bound G-buffer: select against the camera,
 // page what is missing (plus where the eye is heading), draw what is resident.
-void Renderer::Impl::draw_lod(const Camera& camera, double eye_height_m, RenderStats& stats) {
+void Renderer::Impl::draw_lod(const Camera& camera, double eye_height_m, RenderStats& stats, GLuint program,
+                              const std::function<void(GLuint)>& extra_uniforms) {
   Lod& l = *lod;
   terrain::TilePager& pager = *l.pager;
   pager.begin_frame();
@@ -222,12 +287,13 @@ void Renderer::Impl::draw_lod(const Camera& camera, double eye_height_m, RenderS
   TerrainLodDrawParams params;
   params.tau_px = l.settings.tau_px;
   const auto& c = settings.colouring;
-  const TerrainLodDrawStats drawn = l.pass->draw(camera, lighting, selection, pager, params, [&](GLuint program) {
-    glUniform1i(glGetUniformLocation(program, "u_scheme"), static_cast<int>(c.scheme));
-    glUniform1f(glGetUniformLocation(program, "u_aircraft_height_m"), static_cast<float>(eye_height_m));
-    glUniform1f(glGetUniformLocation(program, "u_red_below_m"), static_cast<float>(c.red_below_ft * units::kFeetToMetres));
-    glUniform1f(glGetUniformLocation(program, "u_yellow_below_m"), static_cast<float>(c.yellow_below_ft * units::kFeetToMetres));
-  });
+  const TerrainLodDrawStats drawn = l.pass->draw(camera, lighting, selection, pager, params, [&](GLuint p) {
+    glUniform1i(glGetUniformLocation(p, "u_scheme"), static_cast<int>(c.scheme));
+    glUniform1f(glGetUniformLocation(p, "u_aircraft_height_m"), static_cast<float>(eye_height_m));
+    glUniform1f(glGetUniformLocation(p, "u_red_below_m"), static_cast<float>(c.red_below_ft * units::kFeetToMetres));
+    glUniform1f(glGetUniformLocation(p, "u_yellow_below_m"), static_cast<float>(c.yellow_below_ft * units::kFeetToMetres));
+    if (extra_uniforms) extra_uniforms(p);
+  }, program);
   l.pass->release_unused();
   stats.triangles = drawn.triangles;
   stats.chunks = drawn.chunks;
@@ -240,9 +306,25 @@ Renderer::~Renderer() = default;
 Result<std::unique_ptr<Renderer>> Renderer::create(Platform& platform, int width_px, int height_px) {
   auto impl = std::make_unique<Impl>();
   impl->platform = &platform;
-  auto gbuffer = GBuffer::create(width_px, height_px);
-  if (!gbuffer) return gbuffer.error();
-  impl->gbuffer.emplace(std::move(*gbuffer));
+  impl->width = width_px;
+  impl->height = height_px;
+  impl->output_fbo = gl::make_framebuffer();
+  impl->output_colour = gl::make_renderbuffer();
+  impl->output_depth = gl::make_renderbuffer();
+  glBindRenderbuffer(GL_RENDERBUFFER, impl->output_colour.get());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_px, height_px);
+  glBindRenderbuffer(GL_RENDERBUFFER, impl->output_depth.get());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width_px, height_px);
+  glBindFramebuffer(GL_FRAMEBUFFER, impl->output_fbo.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, impl->output_colour.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, impl->output_depth.get());
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    return make_error(ErrorCode::kPlatform, "output framebuffer incomplete (" + std::to_string(width_px) + "x" +
+                                                std::to_string(height_px) + ")");
+  }
+  auto forward = ForwardFrame::create();
+  if (!forward) return forward.error();
+  impl->forward_frame = std::move(*forward);
   auto terrain_pass = TerrainPass::create();
   if (!terrain_pass) return terrain_pass.error();
   impl->terrain.emplace(std::move(*terrain_pass));
@@ -279,8 +361,8 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Platform& platform, int width
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
 
-int Renderer::width_px() const { return impl_->gbuffer->width(); }
-int Renderer::height_px() const { return impl_->gbuffer->height(); }
+int Renderer::width_px() const { return impl_->width; }
+int Renderer::height_px() const { return impl_->height; }
 
 Status Renderer::set_terrain(const terrain::GridMesh& mesh, const terrain::LocalFrame& frame,
                              const terrain::DemGrid* horizon_dem) {
@@ -331,47 +413,18 @@ Result<RenderStats> Renderer::render(const FrameView& view) {
   m.layers->set_traffic(view.traffic);
   m.weather->set(view.weather_grid, view.hazards);  // the same pointers again cost nothing
   const Camera& camera = *view.camera;
-  const symbology::Overlay* overlay = view.overlay;
-  const bool draw_terrain = view.draw_terrain;
-  const GBuffer& g = *m.gbuffer;
   RenderStats stats;
   const RenderSettings& settings = m.settings;
   // Profiling: each section ends with a glFinish and its wall time (CPU side);
   // where the driver has GL_EXT_disjoint_timer_query a time-elapsed query
   // brackets it too (the driver's own measure; on llvmpipe the two agree).
-  TimePoint mark = Clock::now();
-  std::vector<std::pair<std::string, GLuint>> gpu_sections;
-  std::size_t next_query = 0;
-  const bool timing_gpu = settings.profile_passes && m.timer_queries;
-  auto begin_query = [&] {
-    if (!timing_gpu) return;
-    if (next_query == m.query_pool.size()) {
-      GLuint q = 0;
-      glGenQueries(1, &q);
-      m.query_pool.push_back(q);
-    }
-    glBeginQuery(kTimeElapsed, m.query_pool[next_query]);
-  };
-  auto lap = [&](const char* name) {
-    if (!settings.profile_passes) return;
-    if (timing_gpu) {
-      glEndQuery(kTimeElapsed);
-      gpu_sections.emplace_back(name, m.query_pool[next_query++]);
-    }
-    glFinish();
-    const TimePoint now = Clock::now();
-    stats.pass_ms.emplace_back(name, seconds_between(mark, now) * 1000.0);
-    mark = now;
-    begin_query();
-  };
-  begin_query();
+  Impl::Laps laps(m, stats, settings.profile_passes && m.timer_queries, settings.profile_passes);
 
   const double eye_height_m = camera.pose().altitude_ft_msl * units::kFeetToMetres;
   m.update_atmosphere(eye_height_m);
   FrameContext frame;
   frame.camera = &camera;
   frame.settings = &settings;
-  frame.gbuffer = &g;
   frame.inverse_view_projection = glm::mat4(glm::inverse(camera.projection() * camera.view_rotation()));
   frame.sun_direction = sun_direction(settings.shading);
   frame.eye_enu = camera.eye_enu();
@@ -384,6 +437,154 @@ Result<RenderStats> Renderer::render(const FrameView& view) {
   frame.atmosphere_max_distance_m = m.max_distance_m;
   frame.atmosphere_mie_g = m.mie_g;
 
+  // The passes this frame runs, in the configured order; the forward frame
+  // unless one of them exists only in the deferred one.
+  std::vector<PostPass*> enabled;
+  for (const std::string& name : settings.order) {
+    PostPass* p = m.pass(name);
+    if (p != nullptr && p->enabled(settings)) enabled.push_back(p);
+  }
+  const bool forward = settings.frame == FramePath::kForward && settings.fuse_passes && m.forward_ok &&
+                       ForwardFrame::supports(enabled);
+  Status drawn = forward ? m.render_forward(view, frame, enabled, stats, laps)
+                         : m.render_deferred(view, frame, stats, laps);
+  if (!drawn) {
+    if (!forward) return drawn.error();
+    // Correct either way: the deferred frame draws every method.
+    spdlog::error("forward frame failed, the deferred frame is drawn from now on: {}", drawn.error().message);
+    m.forward_ok = false;
+    stats = RenderStats{};
+    if (Status again = m.render_deferred(view, frame, stats, laps); !again) return again.error();
+  }
+
+  // Symbology at the output's resolution, over the finished scene.
+  glBindFramebuffer(GL_FRAMEBUFFER, m.output_framebuffer());
+  glViewport(0, 0, m.width, m.height);
+  if (stats.scene_drawn && m.legend_font && (m.weather->has_grid() || m.weather->has_hazards())) {
+    symbology::Overlay legend;
+    add_weather_legend(legend, settings.weather, {m.weather->has_grid(), m.weather->has_hazards()}, *m.legend_font,
+                       m.width, m.height);
+    if (!legend.texts.empty()) {
+      if (!m.legend_overlay) {
+        auto pass = OverlayPass::create();
+        if (!pass) return pass.error();
+        m.legend_overlay.emplace(std::move(*pass));
+      }
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);  // blended, the frame stays opaque
+      m.legend_overlay->draw(legend, m.width, m.height);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    }
+    laps.lap("legend");
+  }
+  if (view.overlay != nullptr) stats.overlay_segments = m.overlay->draw(*view.overlay, m.width, m.height).segments;
+  laps.lap("overlay");
+  laps.finish();
+  if (Status s = gl::check("frame"); !s) return s.error();
+  return stats;
+}
+
+// The forward frame (passes/forward_frame.h).
+Status Renderer::Impl::render_forward(const FrameView& view, FrameContext& frame, const std::vector<PostPass*>& enabled,
+                                      RenderStats& stats, Laps& laps) {
+  const Camera& camera = *view.camera;
+  const double scale = std::clamp(view.scene_scale, 0.25, 1.0);
+  const int sw = std::max(1, static_cast<int>(std::lround(width * scale)));
+  const int sh = std::max(1, static_cast<int>(std::lround(height * scale)));
+  const bool full_size = sw == width && sh == height;
+  stats.forward = true;
+  stats.scene_scale = full_size ? 1.0 : scale;
+  if (!view.draw_terrain) {  // no terrain, no conformal layers: black under the symbology
+    coverage->clear();
+    glBindFramebuffer(GL_FRAMEBUFFER, output_framebuffer());
+    glViewport(0, 0, width, height);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    return {};
+  }
+  auto made = forward_frame->targets(sw, sh);
+  if (!made) return made.error();
+  const SceneTargets& t = **made;
+  last_forward = &t;
+  last_was_forward = true;
+  last_rays = view_rays(frame);
+  frame.width = sw;
+  frame.height = sh;
+  frame.linear_depth = t.surface_texture();
+  weather->prepare(frame);  // its textures, before the terrain's shader reads them
+  ForwardVariant& v = forward_frame->variant(frame, enabled);
+
+  // 1. Terrain, shaded in its own fragment shader.
+  glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer());
+  glViewport(0, 0, sw, sh);
+  glClear(GL_DEPTH_BUFFER_BIT);  // colour and surface: every pixel is terrain or sky
+  const double eye_height_m = frame.eye_height_m;
+  auto program = forward_frame->terrain_program(v, lod != nullptr);
+  if (!program) return program.error();
+  const auto pass_uniforms = [&](GLuint p) { forward_frame->set_fragment_uniforms(v, p, frame); };
+  if (lod) {
+    draw_lod(camera, eye_height_m, stats, *program, pass_uniforms);
+  } else {
+    stats.triangles = terrain->draw(camera, settings, frame.sun_direction, eye_height_m, *program, pass_uniforms);
+  }
+  glDisable(GL_CULL_FACE);
+  laps.lap("terrain");
+  // 2. The sky where no terrain was drawn.
+  glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer());
+  glViewport(0, 0, sw, sh);
+  if (Status s = forward_frame->draw_sky(v, frame); !s) return s;
+  coverage->run_packed(t.colour_texture(), sw, sh);
+  laps.lap("sky");
+  // 3. The passes that read around their pixel, into the scene target.
+  const GLuint scene_fbo = full_size ? output_framebuffer() : t.scene_framebuffer();
+  glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo);
+  glViewport(0, 0, sw, sh);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  if (Status s = forward_frame->draw_after(v, frame, t, scene_fbo); !s) return s;
+  glViewport(0, 0, sw, sh);
+  std::string after_label;
+  for (const PostPass* p : v.after) after_label += (after_label.empty() ? "" : "+") + std::string(p->name());
+  laps.lap(after_label.empty() ? "copy" : after_label.c_str());
+  // 4. Layers and weather volumes at the scene's size, then up to the output.
+  draw_scene_layers(frame, scene_fbo, stats, laps);
+  if (!full_size) {
+    glBindFramebuffer(GL_FRAMEBUFFER, output_framebuffer());
+    forward_frame->upscale(t, width, height, settings.upscale_sharpness);
+    laps.lap("upscale");
+  }
+  stats.scene_drawn = true;
+  return {};
+}
+
+// The conformal layers, weather arrows and storm cells, then the lens over the
+// finished 3D image: into the bound scene framebuffer (the output, or the
+// forward frame's scene target), at frame's size.
+void Renderer::Impl::draw_scene_layers(const FrameContext& frame, GLuint scene_fbo, RenderStats& stats, Laps& laps) {
+  stats.layer_triangles = layers->draw(frame);
+  laps.lap("layers");
+  stats.weather_glyphs = weather->draw_volumes(frame);
+  stats.weather_cells = weather->cells_drawn();
+  laps.lap("weather 3D");
+  weather->draw_lens(frame, scene_fbo);
+  laps.lap("lens");
+}
+
+// The deferred frame: the G-buffer, the post chain, always at full size.
+Status Renderer::Impl::render_deferred(const FrameView& view, FrameContext& frame, RenderStats& stats, Laps& laps) {
+  const Camera& camera = *view.camera;
+  const bool draw_terrain = view.draw_terrain;
+  if (!gbuffer) {  // made on first use: the forward frame does not need its 40 bytes a pixel
+    auto made = GBuffer::create(width, height);
+    if (!made) return made.error();
+    gbuffer.emplace(std::move(*made));
+  }
+  const GBuffer& g = *gbuffer;
+  last_was_forward = false;
+  frame.gbuffer = &g;
+  frame.width = g.width();
+  frame.height = g.height();
+  frame.linear_depth = g.texture(kPosition);
+  const double eye_height_m = frame.eye_height_m;
+
   // G-buffer: cleared to layer 0 (sky) everywhere.
   glBindFramebuffer(GL_FRAMEBUFFER, g.framebuffer());
   glViewport(0, 0, g.width(), g.height());
@@ -391,31 +592,31 @@ Result<RenderStats> Renderer::render(const FrameView& view) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const GLfloat sky_position[4] = {0.0f, 0.0f, 0.0f, kSkyDepth};  // shaders/common/gbuffer.glsl
   glClearBufferfv(GL_COLOR, kPosition, sky_position);
-  if (draw_terrain && m.lod) {
-    m.draw_lod(camera, eye_height_m, stats);
+  if (draw_terrain && lod) {
+    draw_lod(camera, eye_height_m, stats);
   } else if (draw_terrain) {
-    stats.triangles = m.terrain->draw(camera, settings, frame.sun_direction, eye_height_m);
+    stats.triangles = terrain->draw(camera, settings, frame.sun_direction, eye_height_m);
   }
-  if (draw_terrain) m.coverage->run(g);
-  else m.coverage->clear();
-  lap("gbuffer");
+  if (draw_terrain) coverage->run(g);
+  else coverage->clear();
+  laps.lap("gbuffer");
 
   if (draw_terrain) {
-    m.weather->prepare(frame);
+    weather->prepare(frame);
     bool prepared = false;
     for (const std::string& name : settings.order) {  // half-resolution work before the chain
-      PostPass* p = m.pass(name);
+      PostPass* p = pass(name);
       if (p != nullptr && p->enabled(settings)) prepared |= p->prepare(frame);
     }
-    if (prepared) lap("half-resolution");
+    if (prepared) laps.lap("half-resolution");
   }
   // The post chain, scheduled as data for this frame (Impl::schedule).
   std::vector<Impl::Scheduled> chain;
   if (draw_terrain) {
-    if (m.steps_order != settings.order || m.steps_wanted_fused != settings.fuse_passes || m.steps.empty()) {
-      m.build_steps();
+    if (steps_order != settings.order || steps_wanted_fused != settings.fuse_passes || steps.empty()) {
+      build_steps();
     }
-    chain = m.schedule(settings);
+    chain = schedule(settings);
   }
   for (const Impl::Scheduled& run : chain) {
     glBindFramebuffer(GL_FRAMEBUFFER, run.framebuffer);
@@ -425,8 +626,8 @@ Result<RenderStats> Renderer::render(const FrameView& view) {
       if (Status st = step.fused->run(frame, run.input); !st) {
         // Correct either way: the passes one by one are what the fused shader equals.
         spdlog::warn("post passes not fused, run one by one from now on: {}", st.error().message);
-        m.steps_fused_ok = false;
-        m.steps_order.clear();  // rebuilt unfused next frame
+        steps_fused_ok = false;
+        steps_order.clear();  // rebuilt unfused next frame
         for (PostPass* p : step.fused->passes()) {
           if (!p->enabled(settings)) continue;
           p->run(frame, run.input);
@@ -435,98 +636,63 @@ Result<RenderStats> Renderer::render(const FrameView& view) {
     } else {
       step.single->run(frame, run.input);
     }
-    if (settings.profile_passes) lap(step.fused ? step.fused->label(settings).c_str() : step.single->name());
+    laps.lap(step.fused ? step.fused->label(settings).c_str() : step.single->name());
   }
   const bool post_drawn = !chain.empty();  // the last step wrote the output framebuffer
 
-  // Output: the post-processed colour (or black when terrain is removed), then symbology.
-  glBindFramebuffer(GL_FRAMEBUFFER, g.output_framebuffer());
+  // Output: the post-processed colour (or black when terrain is removed), then the layers.
+  glBindFramebuffer(GL_FRAMEBUFFER, output_framebuffer());
   glViewport(0, 0, g.width(), g.height());
   if (!post_drawn) {
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    return {};
   }
-  if (post_drawn) {  // the conformal layers go with the terrain when it is removed
-    stats.layer_triangles = m.layers->draw(frame);
-    lap("layers");
-  }
-  if (post_drawn) {  // weather arrows and storm cells, then the lens over the finished 3D image
-    stats.weather_glyphs = m.weather->draw_volumes(frame);
-    stats.weather_cells = m.weather->cells_drawn();
-    lap("weather 3D");
-    m.weather->draw_lens(frame, g.output_framebuffer());
-    if (m.legend_font && (m.weather->has_grid() || m.weather->has_hazards())) {
-      symbology::Overlay legend;
-      add_weather_legend(legend, settings.weather, {m.weather->has_grid(), m.weather->has_hazards()}, *m.legend_font,
-                         g.width(), g.height());
-      if (!legend.texts.empty()) {
-        if (!m.legend_overlay) {
-          auto pass = OverlayPass::create();
-          if (!pass) return pass.error();
-          m.legend_overlay.emplace(std::move(*pass));
-        }
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);  // blended, the frame stays opaque
-        m.legend_overlay->draw(legend, g.width(), g.height());
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-      }
-    }
-    lap("lens+legend");
-  }
-  if (overlay != nullptr) stats.overlay_segments = m.overlay->draw(*overlay, g.width(), g.height()).segments;
-  lap("overlay");
-  if (timing_gpu) {
-    glEndQuery(kTimeElapsed);  // the one lap() began after the last section
-    GLint disjoint = 0;
-    glGetIntegerv(kGpuDisjoint, &disjoint);
-    if (disjoint == 0) {  // a disjoint operation (e.g. a clock change) voids every result
-      for (const auto& [name, q] : gpu_sections) {
-        GLuint ns = 0;
-        glGetQueryObjectuiv(q, GL_QUERY_RESULT, &ns);  // available: lap() finished the frame
-        stats.pass_gpu_ms.emplace_back(name, static_cast<double>(ns) / 1.0e6);
-      }
-    }
-  }
-  if (Status s = gl::check("frame"); !s) return s.error();
-  return stats;
+  // The conformal layers go with the terrain when it is removed.
+  draw_scene_layers(frame, output_framebuffer(), stats, laps);
+  stats.scene_drawn = true;
+  return {};
 }
 
 void Renderer::finish() { glFinish(); }
 
 Status Renderer::present() {
   if (!impl_->platform->has_window()) return {};
-  const GBuffer& g = *impl_->gbuffer;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.output_framebuffer());
+  const Impl& m = *impl_;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.output_framebuffer());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glBlitFramebuffer(0, 0, g.width(), g.height(), 0, 0, g.width(), g.height(), GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.output_framebuffer());
+  glBlitFramebuffer(0, 0, m.width, m.height, 0, 0, m.width, m.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.output_framebuffer());
   if (Status s = gl::check("present blit"); !s) return s;
   return impl_->platform->present();
 }
 
 Result<Image> Renderer::read_frame() {
-  const GBuffer& g = *impl_->gbuffer;
+  const Impl& g = *impl_;
   Image image;
-  image.width = g.width();
-  image.height = g.height();
-  const std::size_t row = static_cast<std::size_t>(g.width()) * 4;
-  std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(g.height()));
+  image.width = g.width;
+  image.height = g.height;
+  const std::size_t row = static_cast<std::size_t>(g.width) * 4;
+  std::vector<std::uint8_t> bottom_up(row * static_cast<std::size_t>(g.height));
   glBindFramebuffer(GL_FRAMEBUFFER, g.output_framebuffer());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, g.width(), g.height(), GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  glReadPixels(0, 0, g.width, g.height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
   if (Status s = gl::check("read frame"); !s) return s.error();
   image.rgba.resize(bottom_up.size());
-  for (int y = 0; y < g.height(); ++y) {  // GL rows are bottom-up
-    std::copy_n(bottom_up.data() + static_cast<std::size_t>(g.height() - 1 - y) * row, row,
+  for (int y = 0; y < g.height; ++y) {  // GL rows are bottom-up
+    std::copy_n(bottom_up.data() + static_cast<std::size_t>(g.height - 1 - y) * row, row,
                 image.rgba.data() + static_cast<std::size_t>(y) * row);
   }
   return image;
 }
 
 Result<TerrainCoverage> Renderer::read_terrain_coverage() {
-  return impl_->coverage->read(impl_->gbuffer->width(), impl_->gbuffer->height());
+  return impl_->coverage->read(impl_->width, impl_->height);
 }
 
 Result<FloatImage> Renderer::read_gbuffer(GBufferQuantity quantity) {
+  if (impl_->last_was_forward) return read_forward_targets(quantity);
+  if (!impl_->gbuffer) return make_error(ErrorCode::kUnsupported, "read_gbuffer: no frame drawn yet");
   const GBuffer& g = *impl_->gbuffer;
   const std::size_t n = static_cast<std::size_t>(g.width()) * static_cast<std::size_t>(g.height());
   std::vector<float> rgba(n * 4);
@@ -561,6 +727,54 @@ Result<FloatImage> Renderer::read_gbuffer(GBufferQuantity quantity) {
         case GBufferQuantity::kGeoLonOffset: v = rgba[src + 1]; break;
       }
       out.values[static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width()) + static_cast<std::size_t>(x)] = v;
+    }
+  }
+  return out;
+}
+
+// The forward frame keeps the layer id and the linear depth (its two targets);
+// the rest of the G-buffer exists in the deferred frame only.
+Result<FloatImage> Renderer::read_forward_targets(GBufferQuantity quantity) {
+  const SceneTargets& t = *impl_->last_forward;
+  const bool layer = quantity == GBufferQuantity::kLayer;
+  if (quantity == GBufferQuantity::kGeoLatOffset || quantity == GBufferQuantity::kGeoLonOffset) {
+    return make_error(ErrorCode::kUnsupported,
+                      "read_gbuffer: the forward frame keeps no latitude/longitude; draw the frame deferred "
+                      "([passes] frame = \"deferred\") to read them");
+  }
+  const std::size_t n = static_cast<std::size_t>(t.width()) * static_cast<std::size_t>(t.height());
+  std::vector<float> rgba(n * 4);
+  glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer());
+  glReadBuffer(layer ? GL_COLOR_ATTACHMENT0 : GL_COLOR_ATTACHMENT1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  if (layer) {
+    std::vector<std::uint8_t> bytes(n * 4);
+    glReadPixels(0, 0, t.width(), t.height(), GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+    for (std::size_t i = 0; i < n * 4; ++i) rgba[i] = static_cast<float>(bytes[i] % 4);  // without the void bit
+  } else {
+    glReadPixels(0, 0, t.width(), t.height(), GL_RGBA, GL_FLOAT, rgba.data());
+  }
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  if (Status s = gl::check("read forward targets"); !s) return s.error();
+  FloatImage out;
+  out.width = t.width();
+  out.height = t.height();
+  out.values.resize(n);
+  for (int y = 0; y < t.height(); ++y) {  // GL rows are bottom-up
+    for (int x = 0; x < t.width(); ++x) {
+      const std::size_t src = (static_cast<std::size_t>(t.height() - 1 - y) * static_cast<std::size_t>(t.width()) +
+                               static_cast<std::size_t>(x)) * 4;
+      const float w = rgba[src + 3];
+      float value = w;  // the layer id, or the linear depth
+      if (quantity == GBufferQuantity::kDistance || quantity == GBufferQuantity::kHeightAboveEye) {
+        // The position from the depth and the pixel centre's view ray (GL rows bottom-up).
+        const double u = (x + 0.5) / t.width(), v = (t.height() - 1 - y + 0.5) / t.height();
+        const glm::dvec3 p = static_cast<double>(w) * (impl_->last_rays.origin + u * impl_->last_rays.du + v * impl_->last_rays.dv);
+        const bool sky = w >= kSkyDepth;
+        value = quantity == GBufferQuantity::kDistance ? (sky ? 0.0f : static_cast<float>(glm::length(p)))
+                                                       : (sky ? 0.0f : static_cast<float>(p.z));
+      }
+      out.values[static_cast<std::size_t>(y) * static_cast<std::size_t>(t.width()) + static_cast<std::size_t>(x)] = value;
     }
   }
   return out;

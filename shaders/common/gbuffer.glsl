@@ -5,11 +5,15 @@
 //                      (kSkyDepth where nothing was drawn)
 //   u_material RGBA8   r = ambient occlusion, g = sun visibility, b = void flag, a = 1 on geometry
 //   u_geo      RG32F   latitude / longitude offset from the scene origin, degrees
-uniform sampler2D u_albedo;
-uniform sampler2D u_normal;
-uniform sampler2D u_position;
-uniform sampler2D u_material;
-uniform sampler2D u_geo;
+//
+// Where the G-buffer values come from (the frame: docs/performance.md "The frame"):
+//   (default)            the deferred G-buffer above, a full-screen pass reading it;
+//   SVS_FORWARD_FRAGMENT the terrain's (or the sky's) own fragment: the values are
+//                        globals the generated shader fills before the passes run;
+//   SVS_FORWARD_TARGETS  a full-screen pass over the forward frame's two targets:
+//                        u_colour (rgb, a = layer id + 4 * void flag, / 255) and
+//                        u_surface RGBA32F (n.x, n.y, n.v, linear view depth); the
+//                        position is rebuilt from the depth and the pixel's view ray.
 
 // Linear depth the renderer clears the position target to: sky is "infinitely" far.
 const float kSkyDepth = 1.0e9;
@@ -19,6 +23,41 @@ const float kLayerTerrain = 1.0;
 const float kLayerWater = 2.0;
 const float kLayerData = 3.0;
 
+// GLSL ES has no token pasting: in the forward modes the G-buffer names are
+// constants that select a value, and the selection folds away when inlined.
+#if defined(SVS_FORWARD_FRAGMENT)
+const int u_albedo = 0, u_normal = 1, u_position = 2, u_material = 3, u_geo = 4;
+vec4 u_albedo_own, u_normal_own, u_position_own, u_material_own, u_geo_own;
+vec2 v_uv;  // the pixel's place in the scene, [0, 1] (set from gl_FragCoord first)
+vec4 fw_own(int s) {
+  return s == 0 ? u_albedo_own : (s == 1 ? u_normal_own : (s == 2 ? u_position_own : (s == 3 ? u_material_own : u_geo_own)));
+}
+#define OWN(s) fw_own(s)
+// No NEIGHBOUR: a pass that reads around its pixel cannot run in the terrain's fragment.
+#define layer_here() floor(u_albedo_own.a * 255.0 + 0.5)
+#elif defined(SVS_FORWARD_TARGETS)
+const int u_albedo = 0, u_normal = 1, u_position = 2;  // no material or geo: a pass reading them is not for here
+uniform sampler2D u_surface;
+uniform vec3 u_ray_origin;  // view ray scaled to unit view depth at v_uv = (0, 0)...
+uniform vec3 u_ray_du;      // ...and its change across the image: ray(uv) = o + u du + v dv
+uniform vec3 u_ray_dv;
+vec4 fw_at(int s, vec2 uv) {
+  if (s == 0) return texture(u_colour, uv);
+  vec4 t = texture(u_surface, uv);
+  if (s == 2) return t.w < kSkyDepth ? vec4(t.w * (u_ray_origin + uv.x * u_ray_du + uv.y * u_ray_dv), t.w) : vec4(0.0, 0.0, 0.0, t.w);
+  // Surfaces face up: n.z from the two stored components.
+  return t.w < kSkyDepth ? vec4(t.xy, sqrt(max(1.0 - dot(t.xy, t.xy), 0.0)), t.z) : vec4(0.0);
+}
+#define OWN(s) fw_at(s, v_uv)
+#define NEIGHBOUR(s, offset) fw_at(s, v_uv + vec2(offset) * u_texel)
+#define layer_here() mod(floor(texture(u_colour, v_uv).a * 255.0 + 0.5), 4.0)
+#else
+uniform sampler2D u_albedo;
+uniform sampler2D u_normal;
+uniform sampler2D u_position;
+uniform sampler2D u_material;
+uniform sampler2D u_geo;
+
 float layer_at(vec2 uv) { return floor(texture(u_albedo, uv).a * 255.0 + 0.5); }
 // The fragment's own G-buffer texel, and one whole pixels away (clamped at the
 // image's edge). Macros, expanded where the pass has declared v_uv and u_texel.
@@ -27,6 +66,7 @@ float layer_at(vec2 uv) { return floor(texture(u_albedo, uv).a * 255.0 + 0.5); }
 #define OWN(s) texture(s, v_uv)
 #define NEIGHBOUR(s, offset) texture(s, v_uv + vec2(offset) * u_texel)
 #define layer_here() floor(OWN(u_albedo).a * 255.0 + 0.5)
+#endif
 bool is_surface(float layer) { return layer == kLayerTerrain || layer == kLayerWater; }
 // Per-layer switch: bit i of mask set = the pass applies to layer i.
 bool layer_enabled(float layer, int mask) { return ((mask >> int(layer)) & 1) != 0; }

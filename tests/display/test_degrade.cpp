@@ -11,6 +11,13 @@ namespace {
 
 constexpr double kPeriod = 1.0 / 30.0;  // 33.3 ms
 
+// The cue-shedding steps alone (the scene-scale controller, which comes first, off).
+DegradeSettings cues_only() {
+  DegradeSettings ds;
+  ds.dynamic_scale = false;
+  return ds;
+}
+
 RenderSettings everything_on() {
   RenderSettings s;
   s.dof.enabled = true;
@@ -31,7 +38,7 @@ int feed(DegradePolicy& p, std::uint64_t& frame, int n, double ms) {
 }  // namespace
 
 TEST(Degrade, ShedsInTheDocumentedOrderThenTauUpToItsCap) {
-  DegradeSettings ds;  // shed after 3 frames over 30 ms; tau 1 -> 1.5 -> 2 (cap)
+  DegradeSettings ds = cues_only();  // shed after 3 frames over 30 ms; tau 1 -> 1.5 -> 2 (cap)
   DegradePolicy p(ds, kPeriod, everything_on(), 1.0);
   ASSERT_EQ(p.max_level(), 6);  // dof, volumetric, contours, glyphs, tau 1.5, tau 2 (fog is not in the default order)
   std::uint64_t frame = 0;
@@ -60,7 +67,7 @@ TEST(Degrade, ShedsInTheDocumentedOrderThenTauUpToItsCap) {
 }
 
 TEST(Degrade, RestoresOneStepPerRunOfFastFramesInReverse) {
-  DegradeSettings ds;
+  DegradeSettings ds = cues_only();
   ds.restore_after = 10;
   DegradePolicy p(ds, kPeriod, everything_on(), 1.0);
   std::uint64_t frame = 0;
@@ -113,7 +120,7 @@ TEST(Degrade, DisabledPolicyNeverChangesAnything) {
 }
 
 TEST(Degrade, NewBaseKeepsTheLevelAndReapplies) {
-  DegradePolicy p(DegradeSettings{}, kPeriod, everything_on(), 1.0);
+  DegradePolicy p(cues_only(), kPeriod, everything_on(), 1.0);
   std::uint64_t frame = 0;
   feed(p, frame, 3, 40.0);
   ASSERT_FALSE(p.settings().dof.enabled);
@@ -123,6 +130,48 @@ TEST(Degrade, NewBaseKeepsTheLevelAndReapplies) {
   EXPECT_EQ(p.level(), 1);
   EXPECT_FALSE(p.settings().dof.enabled);
   EXPECT_FALSE(p.settings().grid.enabled);
+}
+
+TEST(Degrade, SceneScaleComesDownBeforeAnyCueIsShedAndGoesBackUpWithHeadroom) {
+  DegradeSettings ds;  // scale 1 -> floor 0.7 in steps of 0.05, aimed at 75 % of the period
+  DegradePolicy p(ds, kPeriod, everything_on(), 1.0);
+  ASSERT_DOUBLE_EQ(p.scene_scale(), 1.0);
+  std::uint64_t frame = 0;
+  // One long frame (40 ms of 33.3): the scale drops at once, towards 25 ms,
+  // by sqrt(25 / 40) = 0.79 -> 0.75 in whole steps; no cue is shed.
+  EXPECT_EQ(feed(p, frame, 1, 40.0), 0);
+  EXPECT_NEAR(p.scene_scale(), 0.75, 1e-9);
+  EXPECT_EQ(p.level(), 0);
+  // Still long: down to the floor, never below, and only then are cues shed.
+  EXPECT_EQ(feed(p, frame, 1, 40.0), 0);
+  EXPECT_NEAR(p.scene_scale(), 0.7, 1e-9);
+  EXPECT_EQ(feed(p, frame, 2, 40.0), 0);  // frames over the budget at the floor: towards the first shed
+  EXPECT_EQ(feed(p, frame, 1, 40.0), 1);
+  EXPECT_FALSE(p.settings().dof.enabled);
+  EXPECT_NEAR(p.scene_scale(), 0.7, 1e-9);
+  // Fast frames: the shed cue comes back first (restore_after frames), then
+  // the scale, one step per scale_raise_after frames under 65 % of the period.
+  EXPECT_EQ(feed(p, frame, static_cast<int>(ds.restore_after), 10.0), 1);
+  EXPECT_TRUE(p.settings().dof.enabled);
+  EXPECT_NEAR(p.scene_scale(), 0.7, 1e-9);
+  feed(p, frame, static_cast<int>(ds.scale_raise_after), 10.0);
+  EXPECT_NEAR(p.scene_scale(), 0.75, 1e-9);
+  feed(p, frame, static_cast<int>(ds.scale_raise_after) * 10, 10.0);
+  EXPECT_DOUBLE_EQ(p.scene_scale(), 1.0);  // and never above scale_max
+  // A frame between the thresholds (25 ms: under shed_above, over scale_raise_below) changes nothing.
+  const std::uint64_t changes = p.scale_changes();
+  feed(p, frame, 100, 25.0);
+  EXPECT_EQ(p.scale_changes(), changes);
+}
+
+TEST(Degrade, SceneScaleStaysAtScaleMaxWithoutThePolicy) {
+  DegradeSettings ds;
+  ds.scale_max = 0.8;
+  ds.enabled = false;  // svs replay: frames must not depend on timing
+  DegradePolicy p(ds, kPeriod, everything_on(), 1.0);
+  std::uint64_t frame = 0;
+  feed(p, frame, 30, 80.0);
+  EXPECT_DOUBLE_EQ(p.scene_scale(), 0.8);
 }
 
 TEST(Degrade, ProfilesSayWhatTheyDraw) {

@@ -84,13 +84,15 @@ class RenderingMethods : public ::testing::Test {
   }
 
   // Renders without symbology so only the terrain methods show.
-  static Image render(const RenderSettings& settings, const AircraftPose& pose = kauai_pose()) {
+  static Image render(const RenderSettings& settings, const AircraftPose& pose = kauai_pose(),
+                      double scene_scale = 1.0, RenderStats* stats_out = nullptr) {
     Renderer& r = *world_->renderer;
     Camera camera(*world_->scene.frame, nullptr);
     camera.set_viewport(kW, kH);
     camera.set_pose(pose);
-    auto stats = r.render({.camera = &camera, .settings = settings});
+    auto stats = r.render({.camera = &camera, .settings = settings, .scene_scale = scene_scale});
     EXPECT_TRUE(stats.ok());
+    if (stats_out != nullptr && stats) *stats_out = *stats;
     r.finish();
     return *r.read_frame();
   }
@@ -318,6 +320,7 @@ TEST_F(RenderingMethods, FusedPassesDrawWhatThePassesDrawOneByOne) {
   reordered.dof.enabled = true;
   cases.emplace_back("reordered around DOF", reordered);
   for (auto [name, settings] : cases) {
+    settings.frame = FramePath::kDeferred;  // the post chain fused or pass by pass
     settings.fuse_passes = false;
     const Image one_by_one = render(settings);
     settings.fuse_passes = true;
@@ -331,4 +334,79 @@ TEST_F(RenderingMethods, FusedPassesDrawWhatThePassesDrawOneByOne) {
     }
     EXPECT_EQ(differing, 0u) << name << ": worst channel difference " << worst;
   }
+}
+
+// The forward frame (the terrain shading itself, the sky where no terrain is,
+// the edges over two lean targets) draws what the deferred frame draws: the
+// same layers and distances everywhere and the same colours but for the
+// edges, which the forward frame applies after the aerial perspective and fog
+// (a silhouette far away is not hazed: 5.7 % of this view's pixels differ by
+// more than the golden threshold), and the grid, whose anti-aliasing takes
+// its derivatives inside the triangle rather than across the G-buffer (1.3 %
+// without edges); the mean error within the golden tolerance's. Suggestive
+// contours fill whole triangles (issue 18), unhazed and from a 32-bit n.v
+// instead of 16: there only the mean.
+TEST_F(RenderingMethods, ForwardFrameDrawsWhatTheDeferredFrameDraws) {
+  std::vector<std::pair<std::string, RenderSettings>> cases;
+  RenderSettings all;
+  all.fog.enabled = true;
+  cases.emplace_back("every forward method", all);
+  RenderSettings contours = all;
+  contours.edges.suggestive_contours = true;
+  cases.emplace_back("with suggestive contours", contours);
+  RenderSettings phong = all;
+  phong.shading.model = ShadingModel::kPhong;
+  phong.grid.arc_minutes = true;
+  phong.colouring.scheme = ColourScheme::kNatural;
+  cases.emplace_back("phong, natural colours, arc-minute grid", phong);
+  RenderSettings no_edges = all;
+  no_edges.edges.enabled = false;
+  cases.emplace_back("no edges (the colour is copied)", no_edges);
+  for (auto [name, settings] : cases) {
+    RenderStats fs, ds;
+    settings.frame = FramePath::kForward;
+    const Image forward = render(settings, kauai_pose(), 1.0, &fs);
+    const FloatImage forward_layer = gbuffer(GBufferQuantity::kLayer);
+    const FloatImage forward_distance = gbuffer(GBufferQuantity::kDistance);
+    settings.frame = FramePath::kDeferred;
+    const Image deferred = render(settings, kauai_pose(), 1.0, &ds);
+    const FloatImage deferred_layer = gbuffer(GBufferQuantity::kLayer);
+    const FloatImage deferred_distance = gbuffer(GBufferQuantity::kDistance);
+    EXPECT_TRUE(fs.forward) << name;
+    EXPECT_FALSE(ds.forward) << name;
+    std::size_t layer_differs = 0, distance_differs = 0;
+    for (std::size_t i = 0; i < forward_layer.values.size(); ++i) {
+      layer_differs += forward_layer.values[i] != deferred_layer.values[i];
+      const float a = forward_distance.values[i], b = deferred_distance.values[i];
+      distance_differs += std::abs(a - b) > 1e-3f * std::max(b, 1.0f) + 0.5f;
+    }
+    EXPECT_LT(layer_differs, forward_layer.values.size() / 1000) << name;  // rasterisation ties only
+    EXPECT_LT(distance_differs, forward_layer.values.size() / 1000) << name << ": the rebuilt position";
+    const ImageMatch m = compare_images(forward, deferred);
+    EXPECT_LT(m.mean_error, name == "with suggestive contours" ? 0.015 : 0.01) << name << ": " << m;
+    const bool edges = settings.edges.enabled;
+    if (name != "with suggestive contours") {
+      EXPECT_LT(m.fail_fraction, edges ? 0.07 : 0.02) << name << ": " << m;
+    }
+  }
+}
+
+// A scene drawn at 0.7 of the output and filled up to it is the same picture,
+// softer; a method only the deferred frame has switches the frame to it.
+TEST_F(RenderingMethods, DynamicResolutionKeepsThePictureAndDeferredOnlyMethodsSwitchFrames) {
+  RenderSettings s;
+  RenderStats full, scaled, with_dof;
+  const Image a = render(s, kauai_pose(), 1.0, &full);
+  const Image b = render(s, kauai_pose(), 0.7, &scaled);
+  EXPECT_DOUBLE_EQ(full.scene_scale, 1.0);
+  EXPECT_DOUBLE_EQ(scaled.scene_scale, 0.7);
+  EXPECT_EQ(b.width, kW);
+  EXPECT_EQ(b.height, kH);
+  const ImageMatch m = compare_images(a, b);
+  EXPECT_LT(m.mean_error, 0.02) << m;
+  EXPECT_LT(m.fail_fraction, 0.15) << m;  // edges and grid lines, softer
+  s.dof.enabled = true;
+  (void)render(s, kauai_pose(), 0.7, &with_dof);
+  EXPECT_FALSE(with_dof.forward);
+  EXPECT_DOUBLE_EQ(with_dof.scene_scale, 1.0);  // the deferred frame is always full size
 }

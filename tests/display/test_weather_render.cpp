@@ -236,6 +236,7 @@ TEST_F(WeatherRender, HazardColourLiesExactlyWhereTheDataExceedsTheThreshold) {
   const std::size_t plane = static_cast<std::size_t>(grid->nx) * grid->ny;
   for (const Case& c : cases) {
     RenderSettings s = quiet_settings();
+    s.frame = FramePath::kDeferred;  // the G-buffer's latitude/longitude are read back (the forward frame keeps none)
     s.weather.highlight = true;
     s.weather.quantity = c.quantity;
     s.weather.slice = c.slice;

@@ -8,6 +8,7 @@ namespace svs::display {
 class EdgePass final : public PostPass {
  public:
   static Result<std::unique_ptr<PostPass>> create();
+  ForwardRole forward_role() const override { return ForwardRole::kAfter; }
   const char* name() const override { return "edges"; }
   Constants constants(const FrameContext& frame) const override;
 

@@ -26,9 +26,18 @@ struct FusedPart {
   PostPass::Constants constants;   // uniform name (unprefixed) -> value
 };
 
+// Where a fused shader runs and reads its G-buffer values (common/gbuffer.glsl):
+enum class FusedSource {
+  kGBuffer,          // a full-screen pass over the deferred G-buffer (the quality frame)
+  kTerrainFragment,  // the forward frame's terrain fragment shader: gbuffer_terrain.frag's values, then the passes
+  kSky,              // the forward frame's sky, where no terrain was drawn: the passes with the sky's values
+  kForwardTargets,   // a full-screen pass over the forward frame's colour and surface targets (the edges)
+};
+
 // The generated fragment source for these passes, in order, or an error naming
 // what could not be transformed. Exposed for tests.
-Result<std::string> fused_fragment_source(const std::vector<FusedPart>& parts);
+Result<std::string> fused_fragment_source(const std::vector<FusedPart>& parts,
+                                          FusedSource source = FusedSource::kGBuffer);
 
 // A chain of consecutive pointwise passes. Each combination of enabled passes
 // and mode switches is its own program, compiled on first use and kept (a

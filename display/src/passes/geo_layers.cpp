@@ -66,6 +66,19 @@ struct GeoLayers::Impl {
   LayerCounts counts;
 
   void update_geometry(const Camera& camera, const RenderSettings& s);
+  // Whether the eye is inside the tube (or within a radius of its wall).
+  bool eye_inside_tube(const glm::dvec3& eye, const TrajectorySettings& t) const {
+    for (std::size_t i = 1; i < path.points.size(); ++i) {
+      const layers::PathPoint& a = path.points[i - 1];
+      const layers::PathPoint& b = path.points[i];
+      const glm::dvec3 ab = b.enu - a.enu;
+      const double len2 = glm::dot(ab, ab);
+      const double k = len2 > 0.0 ? std::clamp(glm::dot(eye - a.enu, ab) / len2, 0.0, 1.0) : 0.0;
+      const double r = t.tube_radius_m * std::max(layers::width_factor(a.w, t), layers::width_factor(b.w, t));
+      if (glm::length(eye - (a.enu + k * ab)) < 2.0 * r) return true;
+    }
+    return false;
+  }
   void update_distance_lines(const Camera& camera, const TrajectorySettings& s);
   const symbology::Font* label_font(int height_px);
   std::size_t draw_symbols(const Camera& camera, const RenderSettings& s);
@@ -256,6 +269,11 @@ std::size_t GeoLayers::draw(const FrameContext& frame) {
     st.near_fade_m = {static_cast<float>(0.3 * t.near_fade_m), static_cast<float>(t.near_fade_m)};
     st.depth_write = true;
     if (t.style == TrajectoryStyle::kTube) {
+      // Flying inside the tube its inner wall, faded near the eye, filled most
+      // of the screen ahead (llvmpipe: ~10 ms for ~170 triangles) as a smear
+      // behind the flight path marker: from inside, only the outer wall of the
+      // tube's farther turns is drawn.
+      st.cull_back = m.eye_inside_tube(camera.eye_enu(), t);
       tris += gl.mesh(m.tube, st);
     } else {
       st.two_sided = true;

@@ -70,7 +70,7 @@ Result<LayerDraw> LayerDraw::create() {
 void LayerDraw::begin(const FrameContext& frame) {
   frame_ = &frame;
   glActiveTexture(GL_TEXTURE0 + kGBufferUnit);
-  glBindTexture(GL_TEXTURE_2D, frame.gbuffer->texture(kPosition));
+  glBindTexture(GL_TEXTURE_2D, frame.linear_depth);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_DEPTH_TEST);
@@ -110,9 +110,15 @@ std::size_t LayerDraw::mesh(const LayerMesh& mesh, const LayerDrawState& state) 
   glUniform1f(gl::uniform(p, "u_range_m"), state.range_m);
   glUniform1i(gl::uniform(p, "u_two_sided"), state.two_sided ? 1 : 0);
   glUniform1i(gl::uniform(p, "u_lit"), state.lit ? 1 : 0);
+  if (state.cull_back) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);  // the tube's outer wall faces out
+  }
   glBindVertexArray(mesh.vao());
   glDrawElements(GL_TRIANGLES, mesh.count(), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
+  glDisable(GL_CULL_FACE);
   return mesh.triangles();
 }
 

@@ -26,6 +26,7 @@ struct LayerDrawState {
   float range_m = 0.0f;
   bool two_sided = false;
   bool lit = true;
+  bool cull_back = false;  // closed meshes seen from inside: the inner wall is not drawn
   // Ribbons.
   bool halo_profile = false;
   glm::vec2 dash_m{0.0f};  // (on, period)

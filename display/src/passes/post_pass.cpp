@@ -29,8 +29,8 @@ void bind_frame_inputs(GLuint program, const FrameContext& frame, GLuint input_c
   glActiveTexture(GL_TEXTURE0 + kColourUnit);
   glBindTexture(GL_TEXTURE_2D, input_colour);
   glUniform1i(glGetUniformLocation(program, "u_colour"), kColourUnit);
-  glUniform2f(glGetUniformLocation(program, "u_texel"), 1.0f / static_cast<float>(frame.gbuffer->width()),
-              1.0f / static_cast<float>(frame.gbuffer->height()));
+  glUniform2f(glGetUniformLocation(program, "u_texel"), 1.0f / static_cast<float>(frame.width),
+              1.0f / static_cast<float>(frame.height));
   glUniformMatrix4fv(glGetUniformLocation(program, "u_inverse_view_projection"), 1, GL_FALSE,
                      glm::value_ptr(frame.inverse_view_projection));
 }
@@ -66,7 +66,7 @@ void PostPass::draw_into(GLuint fbo, int w, int h, const FrameContext& frame) co
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
   glViewport(0, 0, w, h);
   draw_fullscreen(vao_.get());
-  glViewport(0, 0, frame.gbuffer->width(), frame.gbuffer->height());
+  glViewport(0, 0, frame.width, frame.height);
   glActiveTexture(GL_TEXTURE0);
 }
 

@@ -23,7 +23,12 @@ namespace svs::display {
 struct FrameContext {
   const Camera* camera = nullptr;
   const RenderSettings* settings = nullptr;
-  const GBuffer* gbuffer = nullptr;
+  const GBuffer* gbuffer = nullptr;  // the deferred frame's targets (null in the forward frame)
+  // The 3D scene's size (the forward frame draws it at a scale of the output's)
+  // and the texture whose w is the linear view depth (kSkyDepth on sky), which
+  // the layers' terrain test reads: the G-buffer's position or the forward surface.
+  int width = 0, height = 0;
+  GLuint linear_depth = 0;
   glm::mat4 inverse_view_projection{1.0f};
   glm::vec3 sun_direction{0.0f, 0.0f, 1.0f};  // towards the sun, scene ENU
   glm::dvec3 eye_enu{0.0};
@@ -51,6 +56,12 @@ class PostPass {
   // Whether the pass reads the previous colour at its own pixel only (and the
   // G-buffer anywhere): such passes can run fused into one shader (FusedPass).
   virtual bool pointwise() const { return true; }
+  // Its place in the forward frame (passes/forward_frame.h): in the terrain's
+  // (and the sky's) fragment shader, in the full-screen pass after it over the
+  // forward targets (a pass reading the surface around its pixel), or only in
+  // the deferred frame (reads its own targets, e.g. at half resolution).
+  enum class ForwardRole { kInFragment, kAfter, kDeferredOnly };
+  virtual ForwardRole forward_role() const { return pointwise() ? ForwardRole::kInFragment : ForwardRole::kDeferredOnly; }
   // Mode switches (bool/int uniforms) a fused shader compiles in as constants:
   // llvmpipe runs both sides of a branch on a uniform, so code switched off
   // still costs unless the compiler sees it is dead.

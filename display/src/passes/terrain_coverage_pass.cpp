@@ -13,6 +13,7 @@ Result<TerrainCoveragePass> TerrainCoveragePass::create() {
   pass.program_ = std::move(*program);
   pass.u_material_ = gl::uniform(pass.program_, "u_material");
   pass.u_size_ = gl::uniform(pass.program_, "u_size_px");
+  pass.u_packed_ = gl::uniform(pass.program_, "u_packed");
   pass.vao_ = gl::make_vertex_array();
   GLuint n = 0;
   glGenTextures(1, &n);
@@ -34,19 +35,28 @@ Result<TerrainCoveragePass> TerrainCoveragePass::create() {
 }
 
 void TerrainCoveragePass::run(const GBuffer& gbuffer) {
+  draw(gbuffer.texture(kMaterial), false, gbuffer.width(), gbuffer.height());
+}
+
+void TerrainCoveragePass::run_packed(GLuint colour_texture, int width_px, int height_px) {
+  draw(colour_texture, true, width_px, height_px);
+}
+
+void TerrainCoveragePass::draw(GLuint texture, bool packed, int width_px, int height_px) {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
   glViewport(0, 0, TerrainCoverage::kColumns, TerrainCoverage::kRows);
   glUseProgram(program_.get());
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, gbuffer.texture(kMaterial));
+  glBindTexture(GL_TEXTURE_2D, texture);
   glUniform1i(u_material_, 0);
-  glUniform2i(u_size_, gbuffer.width(), gbuffer.height());
+  glUniform1i(u_packed_, packed ? 1 : 0);
+  glUniform2i(u_size_, width_px, height_px);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glBindVertexArray(vao_.get());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
-  glViewport(0, 0, gbuffer.width(), gbuffer.height());
+  glViewport(0, 0, width_px, height_px);
   measured_ = true;
 }
 

@@ -14,6 +14,8 @@ class TerrainCoveragePass {
   static Result<TerrainCoveragePass> create();
   // Runs over the G-buffer just drawn; leaves the previous framebuffer unbound.
   void run(const GBuffer& gbuffer);
+  // The forward frame: the void flag is bit 2 of the colour target's layer byte.
+  void run_packed(GLuint colour_texture, int width_px, int height_px);
   // Nothing in view has data-gap status when the terrain was not drawn.
   void clear() { measured_ = false; }
   // The last run's cells (call after Renderer::finish to avoid waiting).
@@ -24,7 +26,8 @@ class TerrainCoveragePass {
   gl::VertexArray vao_;
   gl::Texture target_;
   gl::Framebuffer fbo_;
-  GLint u_material_ = -1, u_size_ = -1;
+  void draw(GLuint texture, bool packed, int width_px, int height_px);
+  GLint u_material_ = -1, u_size_ = -1, u_packed_ = -1;
   bool measured_ = false;
 };
 

@@ -1,5 +1,7 @@
 #include "passes/terrain_lod_pass.h"
+#include "passes/terrain_pass.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -77,31 +79,54 @@ void set_attributes() {
 
 TerrainLodDrawStats TerrainLodPass::draw(const Camera& camera, const TerrainLodLighting& lighting,
                                          const terrain::LodSelection& selection, terrain::TilePager& pager,
-                                         const TerrainLodDrawParams& params, const UniformHook& hook) {
+                                         const TerrainLodDrawParams& params, const UniformHook& hook,
+                                         GLuint program) {
   TerrainLodDrawStats stats;
   const double az = glm::radians(lighting.sun_azimuth_deg);
   const double el = glm::radians(lighting.sun_elevation_deg);
   const glm::vec3 sun(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el));
-  glUseProgram(program_.get());
-  glUniformMatrix4fv(u_vp_, 1, GL_FALSE, glm::value_ptr(camera.view_projection_f()));
-  glUniform1f(u_ppr_, static_cast<float>(camera.pixels_per_radian()));
-  glUniform1f(u_tau_, static_cast<float>(params.tau_px));
-  glUniform1i(u_morph_, params.morph ? 1 : 0);
-  glUniform3fv(u_sun_, 1, glm::value_ptr(sun));
-  glUniform1f(u_sun_az_, static_cast<float>(az));
-  glUniform1f(u_sun_sin_, static_cast<float>(std::sin(el)));
-  glUniform1f(u_ambient_, static_cast<float>(lighting.ambient));
-  glUniform3fv(u_haze_, 1, glm::value_ptr(lighting.haze_colour));
-  glUniform1f(u_haze_distance_, static_cast<float>(lighting.haze_distance_m));
-  glUniform1i(u_shadows_, params.shadows ? 1 : 0);
-  glUniform3fv(u_view_forward_, 1, glm::value_ptr(glm::vec3(camera.forward_enu())));
-  if (hook) hook(program_.get());
+  // Another fragment stage (the forward frame's) has its own uniform locations.
+  const bool own = program == 0 || program == program_.get();
+  if (own) program = program_.get();
+  const auto u = [&](const char* name, GLint cached) { return own ? cached : glGetUniformLocation(program, name); };
+  const GLint u_vp = u("u_view_projection", u_vp_), u_ppr = u("u_pixels_per_radian", u_ppr_),
+              u_tau = u("u_tau_px", u_tau_), u_morph = u("u_morph", u_morph_), u_sun = u("u_sun_direction", u_sun_),
+              u_sun_az = u("u_sun_azimuth_rad", u_sun_az_), u_sun_sin = u("u_sun_elevation_sin", u_sun_sin_),
+              u_ambient = u("u_ambient", u_ambient_), u_haze = u("u_haze_colour", u_haze_),
+              u_haze_distance = u("u_haze_distance_m", u_haze_distance_), u_shadows = u("u_shadows", u_shadows_),
+              u_view_forward = u("u_view_forward", u_view_forward_),
+              u_origin_minus_eye = u("u_origin_minus_eye", u_origin_minus_eye_),
+              u_coarser = u("u_coarser_edges", u_coarser_), u_finer = u("u_finer_edges", u_finer_);
+  glUseProgram(program);
+  glUniformMatrix4fv(u_vp, 1, GL_FALSE, glm::value_ptr(camera.view_projection_f()));
+  glUniform1f(u_ppr, static_cast<float>(camera.pixels_per_radian()));
+  glUniform1f(u_tau, static_cast<float>(params.tau_px));
+  glUniform1i(u_morph, params.morph ? 1 : 0);
+  glUniform3fv(u_sun, 1, glm::value_ptr(sun));
+  glUniform1f(u_sun_az, static_cast<float>(az));
+  const std::array<float, 8> weights = sun_sector_weights(az);
+  glUniform4fv(glGetUniformLocation(program, "u_sun_weights_0"), 1, weights.data());
+  glUniform4fv(glGetUniformLocation(program, "u_sun_weights_1"), 1, weights.data() + 4);
+  glUniform1f(u_sun_sin, static_cast<float>(std::sin(el)));
+  glUniform1f(u_ambient, static_cast<float>(lighting.ambient));
+  glUniform3fv(u_haze, 1, glm::value_ptr(lighting.haze_colour));
+  glUniform1f(u_haze_distance, static_cast<float>(lighting.haze_distance_m));
+  glUniform1i(u_shadows, params.shadows ? 1 : 0);
+  glUniform3fv(u_view_forward, 1, glm::value_ptr(glm::vec3(camera.forward_enu())));
+  if (hook) hook(program);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
-  for (const terrain::SelectedChunk& c : selection.chunks) {
+  // Near to far: the early depth test then skips most hidden fragments.
+  std::vector<const terrain::SelectedChunk*> order;
+  order.reserve(selection.chunks.size());
+  for (const terrain::SelectedChunk& c : selection.chunks) order.push_back(&c);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto* a, const auto* b) { return a->distance_m < b->distance_m; });
+  for (const terrain::SelectedChunk* chunk : order) {
+    const terrain::SelectedChunk& c = *chunk;
     std::shared_ptr<const terrain::ChunkMesh> mesh = pager.acquire(c.key);
     if (!mesh) continue;
     auto it = gpu_.find(c.key);
@@ -125,9 +150,9 @@ TerrainLodDrawStats TerrainLodPass::draw(const Camera& camera, const TerrainLodL
       ++stats.uploads;
     }
     const glm::vec3 origin_minus_eye(mesh->origin_enu - camera.eye_enu());  // double, then float
-    glUniform3fv(u_origin_minus_eye_, 1, glm::value_ptr(origin_minus_eye));
-    glUniform1i(u_coarser_, c.coarser_edges);
-    glUniform1i(u_finer_, c.finer_edges);
+    glUniform3fv(u_origin_minus_eye, 1, glm::value_ptr(origin_minus_eye));
+    glUniform1i(u_coarser, c.coarser_edges);
+    glUniform1i(u_finer, c.finer_edges);
     glBindVertexArray(it->second.vao.get());
     glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_SHORT, nullptr);
     ++stats.chunks;

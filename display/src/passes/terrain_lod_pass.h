@@ -68,7 +68,8 @@ class TerrainLodPass {
   using UniformHook = std::function<void(GLuint program)>;
   TerrainLodDrawStats draw(const Camera& camera, const TerrainLodLighting& lighting,
                            const terrain::LodSelection& selection, terrain::TilePager& pager,
-                           const TerrainLodDrawParams& params, const UniformHook& hook = {});
+                           const TerrainLodDrawParams& params, const UniformHook& hook = {},
+                           GLuint program = 0);
 
   // Frees GPU buffers of chunks the pager no longer holds (call once a frame).
   void release_unused();

@@ -10,6 +10,7 @@ namespace svs::display {
 class VolumetricPass final : public PostPass {
  public:
   static Result<std::unique_ptr<PostPass>> create();
+  ForwardRole forward_role() const override { return ForwardRole::kDeferredOnly; }
   const char* name() const override { return "volumetric"; }
   bool prepare(const FrameContext& frame) override;
 

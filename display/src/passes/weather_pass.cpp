@@ -526,7 +526,7 @@ std::size_t WeatherLayers::draw_volumes(const FrameContext& frame) {
   const terrain::Geodetic& scene = camera.scene().origin();
   const glm::mat4 view_projection = camera.view_projection_f();
   const glm::vec3 view_forward(camera.forward_enu());
-  const float w = static_cast<float>(frame.gbuffer->width()), h = static_cast<float>(frame.gbuffer->height());
+  const float w = static_cast<float>(frame.width), h = static_cast<float>(frame.height);
   std::size_t drawn = 0;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -542,7 +542,7 @@ std::size_t WeatherLayers::draw_volumes(const FrameContext& frame) {
     glUniform1f(gl::uniform(p, "u_deemphasis"), static_cast<float>(s.deemphasis));
     glUniform2f(gl::uniform(p, "u_viewport"), w, h);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, frame.gbuffer->texture(kPosition));
+    glBindTexture(GL_TEXTURE_2D, frame.linear_depth);
     glUniform1i(gl::uniform(p, "u_position"), 0);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, m.lut.get());
@@ -627,7 +627,7 @@ void WeatherLayers::draw_lens(const FrameContext& frame, GLuint output_framebuff
   Impl& m = *impl_;
   const WeatherSettings& s = frame.settings->weather;
   if (!s.enabled || !s.lens || s.lens_zoom <= 1.0) return;
-  const int W = frame.gbuffer->width(), H = frame.gbuffer->height();
+  const int W = frame.width, H = frame.height;
   const double r = std::clamp(s.lens_radius, 0.02, 0.5) * H;
   const double cx = std::clamp(s.lens_x, 0.0, 1.0) * W, cy = (1.0 - std::clamp(s.lens_y, 0.0, 1.0)) * H;  // GL: y up
   // The region the lens shows: 2r / zoom around its centre, copied out of the output first.

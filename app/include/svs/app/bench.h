@@ -58,6 +58,9 @@ struct BenchRun {
   std::string terrain;          // "lod" or "grid"
   double tau_px = 0.0;          // LOD: the configured screen-space error bound
   double tau_max_px = 0.0;      // LOD: the largest bound in force during the run (the degrade policy's tau steps)
+  double scene_scale_mean = 1.0;  // the 3D scene's linear scale of the output over the run's frames (forward frame)
+  double scene_scale_min = 1.0;
+  std::uint64_t scale_changes = 0;  // times the dynamic-resolution controller moved it
   std::vector<double> frame_ms;  // the unprofiled frames, in order (the plot)
 };
 

@@ -13,6 +13,7 @@
 // itself is made here once.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
@@ -89,6 +90,19 @@ class FrameLoop {
   const display::DisplayHealth& health() const { return health_; }
   const display::DegradePolicy& degrade() const { return policy_; }
   std::size_t remeshes() const { return remeshes_; }
+  // The 3D scene's scale over the frames stepped (profiled ones left out).
+  struct ScaleSummary {
+    std::uint64_t frames = 0;
+    double sum = 0.0;
+    double min = 1.0;
+    void add(double s) {
+      ++frames;
+      sum += s;
+      min = frames == 1 ? s : std::min(min, s);
+    }
+    double mean() const { return frames == 0 ? 1.0 : sum / static_cast<double>(frames); }
+  };
+  const ScaleSummary& scene_scale() const { return scale_; }
   // Frames the aircraft spent where the terrain database could not be meshed around it.
   std::uint64_t frames_outside_terrain() const { return frames_outside_terrain_; }
 
@@ -111,6 +125,7 @@ class FrameLoop {
   std::optional<glm::dvec3> failed_remesh_at_;  // where the last re-mesh found no terrain
   std::size_t remeshes_ = 0;
   std::uint64_t frames_outside_terrain_ = 0;
+  ScaleSummary scale_;
 };
 
 // The [weather] file's products (none configured: empty). Errors name the file.

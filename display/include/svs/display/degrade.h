@@ -32,6 +32,20 @@ struct DegradeSettings {
   std::int64_t restore_after = 90;   // frames in a row under it
   double tau_step = 1.5;             // tau multiplied by this per "tau" level...
   double tau_cap_px = 2.0;           // ...never above this (pixels)
+  // Dynamic resolution (the forward frame): a frame over shed_above first
+  // lowers the 3D scene's linear scale, towards a frame of scale_aim of the
+  // period (the scene's cost goes as the scale squared), never below
+  // scale_min; cues are shed only at scale_min. The scale rises by scale_step
+  // after scale_raise_after frames in a row under scale_raise_below, once no
+  // cue is shed. scale_max is where it starts and its ceiling (and the fixed
+  // scale where the policy does not run, as in svs replay).
+  bool dynamic_scale = true;
+  double scale_min = 0.7;
+  double scale_max = 1.0;
+  double scale_step = 0.05;
+  double scale_aim = 0.75;
+  double scale_raise_below = 0.65;
+  std::int64_t scale_raise_after = 15;
 };
 
 // "dof", "volumetric", "contours", "fog", "glyphs", "tau".
@@ -60,6 +74,9 @@ class DegradePolicy {
   int max_level() const { return static_cast<int>(steps_.size()); }
   const RenderSettings& settings() const { return current_; }
   double tau_px() const { return tau_px_; }
+  // The 3D scene's linear scale for the next frame (FrameView::scene_scale).
+  double scene_scale() const { return scale_; }
+  std::uint64_t scale_changes() const { return scale_changes_; }
   const std::vector<DegradeEvent>& events() const { return events_; }
   // Replaces the configured settings (config reload, a key): the level stays, re-applied.
   void set_base(const RenderSettings& base, double tau_px);
@@ -82,6 +99,9 @@ class DegradePolicy {
   std::int64_t over_in_a_row_ = 0, under_in_a_row_ = 0;
   RenderSettings current_;
   double tau_px_;
+  double scale_;
+  std::int64_t scale_under_in_a_row_ = 0;
+  std::uint64_t scale_changes_ = 0;
   std::vector<DegradeEvent> events_;
 };
 

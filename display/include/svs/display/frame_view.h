@@ -22,6 +22,11 @@ struct FrameView {
   // Without valid position and attitude the frame loop passes false: a
   // certified SVS removes the synthetic terrain rather than draw it wrong.
   bool draw_terrain = true;
+  // The forward frame draws the 3D scene (terrain, layers, weather) at this
+  // linear scale of the output and fills it up to the output; the symbology is
+  // always at the output's resolution. The degrade policy's scale controller
+  // sets it from the last frames' times (DegradePolicy::scene_scale). 1 = full size.
+  double scene_scale = 1.0;
   double lod_tau_px = 0.0;  // > 0: the chunked LOD's screen-space error bound this frame; 0: LodSettings::tau_px
   std::vector<TrafficTarget> traffic{};
   // Weather (svs/datalink/weather.h): the grid colours the terrain and drives

@@ -217,6 +217,15 @@ struct WeatherSettings {
   bool legend = true;                 // a legend per active colour scale (the caller's overlay)
 };
 
+// How the frame is built (docs/performance.md "The frame").
+//   kForward: the terrain's own fragment shader shades it (every pass that needs
+//     only the pixel's own surface), the sky is drawn only where no terrain is,
+//     the edges read two lean targets; the scene may be drawn at a scale of the
+//     output (dynamic resolution). Methods only the deferred frame has (depth of
+//     field, volumetric light) switch a frame to kDeferred by themselves.
+//   kDeferred: the G-buffer (5 targets) and the post chain, always at full size.
+enum class FramePath : std::uint8_t { kForward, kDeferred };
+
 struct RenderSettings {
   ShadingSettings shading;
   ColouringSettings colouring;
@@ -237,6 +246,10 @@ struct RenderSettings {
   // Consecutive pointwise passes (all but dof, volumetric) run as one generated
   // shader: the same image, one G-buffer fetch instead of one per pass.
   bool fuse_passes = true;
+  FramePath frame = FramePath::kForward;
+  // The forward frame's upscale (a scene drawn below the output size): strength
+  // of its unsharp mask, 0 = plain bilinear.
+  double upscale_sharpness = 0.3;
 };
 
 // The post-pass names `order` may contain (the pass table's, in its order).

@@ -47,6 +47,9 @@ struct RenderStats {
   std::size_t layer_triangles = 0; // trajectory, runway and traffic layers
   std::size_t weather_glyphs = 0;  // wind arrows drawn
   std::size_t weather_cells = 0;   // hazard cells drawn
+  bool forward = false;            // drawn by the forward frame (else the deferred one)
+  double scene_scale = 1.0;        // the 3D scene's linear scale of the output this frame (forward frame)
+  bool scene_drawn = false;        // terrain (and its layers) drawn; false: black under the symbology
   // With RenderSettings::profile_passes: milliseconds per section (wall time to
   // a glFinish after each): G-buffer, the post steps (a fused chain is one,
   // named by its passes, e.g. "shading+edges+grid"), present, layers, weather
@@ -123,6 +126,7 @@ class Renderer {
   Result<TerrainCoverage> read_terrain_coverage();
 
  private:
+  Result<FloatImage> read_forward_targets(GBufferQuantity quantity);
   struct Impl;
   explicit Renderer(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
