@@ -67,5 +67,8 @@ void main() {
   vec2 lut = vec2(e, distance_coord(d));
   vec3 transmittance = textureLod(u_transmittance, lut, 0.0).rgb;
   vec3 inscatter = tone(scattered(textureLod(u_inscatter, lut, 0.0), mu));
+#ifdef SVS_FORWARD_FRAGMENT
+  fw_transmittance *= dot(transmittance, vec3(1.0 / 3.0));  // the edges drawn later are hazed as much
+#endif
   o_colour = vec4(base * transmittance + inscatter, 1.0);
 }

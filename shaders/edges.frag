@@ -49,6 +49,14 @@ void main() {
   // one fetch answers both "how far" and "is it surface".
   float centre_depth = centre.w;
   vec3 colour = base;
+#ifdef SVS_FORWARD_TARGETS
+  // The forward frame draws the edges after the aerial perspective and fog:
+  // an edge is hazed as much as the surface under it (mix(colour, e, a) hazed
+  // is mix(hazed colour, e, a * t) with t its transmittance, to first order).
+  float opacity = u_opacity * forward_transmittance();
+#else
+  float opacity = u_opacity;
+#endif
   bool applies = is_surface(layer) && layer_enabled(layer, u_layers);
 
   if (u_silhouettes) {
@@ -64,7 +72,7 @@ void main() {
     float jump = (farthest - centre_depth) / centre_depth;
     if (applies && jump > u_silhouette_threshold) {
       float fade = 1.0 - smoothstep(0.5 * u_fade_distance_m, u_fade_distance_m, centre_depth);
-      colour = mix(colour, u_silhouette_colour, u_opacity * max(fade, 0.35));
+      colour = mix(colour, u_silhouette_colour, opacity * max(fade, 0.35));
     }
   }
 
@@ -84,9 +92,9 @@ void main() {
         }
       }
       if (curvature > u_ridge_threshold) {
-        colour = mix(colour, u_ridge_colour, u_opacity * fade * smoothstep(u_ridge_threshold, 2.0 * u_ridge_threshold, curvature));
+        colour = mix(colour, u_ridge_colour, opacity * fade * smoothstep(u_ridge_threshold, 2.0 * u_ridge_threshold, curvature));
       } else if (curvature < -u_ridge_threshold) {
-        colour = mix(colour, u_valley_colour, u_opacity * fade * smoothstep(u_ridge_threshold, 2.0 * u_ridge_threshold, -curvature));
+        colour = mix(colour, u_valley_colour, opacity * fade * smoothstep(u_ridge_threshold, 2.0 * u_ridge_threshold, -curvature));
       }
     }
     if (u_contours) {
@@ -100,7 +108,7 @@ void main() {
         }
       }
       if (ndotv < u_contour_threshold && ndotv <= lowest + 0.002) {
-        colour = mix(colour, u_contour_colour, u_opacity * fade);
+        colour = mix(colour, u_contour_colour, opacity * fade);
       }
     }
   }

@@ -39,5 +39,8 @@ void main() {
   float optical = abs(dh) > 1.0 ? u_density_per_m * d * (he - exp(-b * (u_eye_height_m + dh))) / (b * dh)
                                 : u_density_per_m * d * he;
   float transmittance = exp(-max(optical, 0.0));
+#ifdef SVS_FORWARD_FRAGMENT
+  fw_transmittance *= transmittance;  // the edges drawn later are fogged as much
+#endif
   o_colour = vec4(mix(u_fog_colour, base, transmittance), 1.0);
 }

@@ -8,7 +8,7 @@ precision highp sampler2D;
 
 uniform sampler2D u_material;  // r AO, g sun visibility, b void flag, a 1 on geometry
 uniform ivec2 u_size_px;       // G-buffer size
-uniform bool u_packed;         // u_material is the forward frame's colour: a = (layer + 4 * void flag) / 255
+uniform bool u_packed;         // u_material is the forward frame's colour: a = (layer + 4 * void flag + 8 * t) / 255
 
 layout(location = 0) out vec4 o_share;
 
@@ -25,7 +25,7 @@ void main() {
     for (int i = 0; i < kSamples; ++i) {
       ivec2 p = lo + ivec2((vec2(float(i), float(j)) + 0.5) * span / float(kSamples));
       vec4 m = texelFetch(u_material, clamp(p, ivec2(0), u_size_px - 1), 0);
-      bool void_terrain = u_packed ? floor(m.a * 255.0 + 0.5) >= 4.0 : (m.a > 0.5 && m.b > 0.5);
+      bool void_terrain = u_packed ? mod(floor(floor(m.a * 255.0 + 0.5) / 4.0), 2.0) > 0.5 : (m.a > 0.5 && m.b > 0.5);
       hits += void_terrain ? 1.0 : 0.0;
     }
   }

@@ -11,7 +11,8 @@
 //   SVS_FORWARD_FRAGMENT the terrain's (or the sky's) own fragment: the values are
 //                        globals the generated shader fills before the passes run;
 //   SVS_FORWARD_TARGETS  a full-screen pass over the forward frame's two targets:
-//                        u_colour (rgb, a = layer id + 4 * void flag, / 255) and
+//                        u_colour (rgb, a = layer id + 4 * void flag + 8 * transmittance
+//                        x 31, / 255) and
 //                        u_surface RGBA32F (n.x, n.y, n.v, linear view depth); the
 //                        position is rebuilt from the depth and the pixel's view ray.
 
@@ -28,6 +29,7 @@ const float kLayerData = 3.0;
 #if defined(SVS_FORWARD_FRAGMENT)
 const int u_albedo = 0, u_normal = 1, u_position = 2, u_material = 3, u_geo = 4;
 vec4 u_albedo_own, u_normal_own, u_position_own, u_material_own, u_geo_own;
+float fw_transmittance = 1.0;  // what reaches the eye of the surface's colour (aerial perspective, fog)
 vec2 v_uv;  // the pixel's place in the scene, [0, 1] (set from gl_FragCoord first)
 vec4 fw_own(int s) {
   return s == 0 ? u_albedo_own : (s == 1 ? u_normal_own : (s == 2 ? u_position_own : (s == 3 ? u_material_own : u_geo_own)));
@@ -51,6 +53,8 @@ vec4 fw_at(int s, vec2 uv) {
 #define OWN(s) fw_at(s, v_uv)
 #define NEIGHBOUR(s, offset) fw_at(s, v_uv + vec2(offset) * u_texel)
 #define layer_here() mod(floor(texture(u_colour, v_uv).a * 255.0 + 0.5), 4.0)
+// The colour's alpha byte: layer id (bits 0-1), void flag (bit 2), transmittance x 31 (bits 3-7).
+float forward_transmittance() { return floor(floor(texture(u_colour, v_uv).a * 255.0 + 0.5) / 8.0) / 31.0; }
 #else
 uniform sampler2D u_albedo;
 uniform sampler2D u_normal;

@@ -6,7 +6,8 @@
 //      surface -- colouring, shading + AO + sun shadow, weather, grid, aerial
 //      perspective, fog (the passes' own shaders fused behind
 //      gbuffer_terrain.frag, FusedSource::kTerrainFragment) -- and writes two
-//      targets: the colour (RGBA8, a = layer id + 4 * void flag) and the surface
+//      targets: the colour (RGBA8, a = layer id + 4 * void flag + 8 * the
+//      transmittance in 5 bits, which hazes the edges drawn after) and the surface
 //      (RGBA32F: n.x, n.y, n.v, linear view depth), 20 bytes a pixel against
 //      the deferred G-buffer's 40 and its read-back;
 //   2. sky: the same passes with the sky's values, only where no terrain was
