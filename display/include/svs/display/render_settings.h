@@ -248,8 +248,9 @@ struct RenderSettings {
   bool fuse_passes = true;
   FramePath frame = FramePath::kForward;
   // The forward frame's upscale (a scene drawn below the output size): strength
-  // of its unsharp mask, 0 = plain bilinear.
-  double upscale_sharpness = 0.3;
+  // of its unsharp mask, 0 = plain bilinear (the driver's blit: on llvmpipe 4.5 ms at
+  // 1024x768 against 8.6 ms for the five-tap sharpening shader).
+  double upscale_sharpness = 0.0;
 };
 
 // The post-pass names `order` may contain (the pass table's, in its order).
