@@ -106,8 +106,9 @@ int command_render(const app::Config& cfg) {
   auto weather = load_weather(cfg);
   if (!weather) return fail(weather.error());
   const display::Camera camera = make_camera(tool.scene, cfg);
-  auto stats = capture(*tool.session.renderer, tool_view(camera, cfg.render, *weather), &tool.font,
-                       cfg.symbology.declutter, cfg.render_output);
+  display::FrameView view = tool_view(camera, cfg.render, *weather);
+  view.scene_scale = cfg.degrade.scale_max;  // no policy runs here: the fixed scale, as in svs replay
+  auto stats = capture(*tool.session.renderer, view, &tool.font, cfg.symbology.declutter, cfg.render_output);
   if (!stats) return fail(stats.error());
   std::printf("svs render: %s (%lldx%lld, %zu triangles, stride %d, DEM %s)\n", cfg.render_output.c_str(),
               static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
