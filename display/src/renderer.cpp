@@ -170,9 +170,11 @@ struct Renderer::Impl {
   };
   std::vector<Scheduled> schedule(const RenderSettings& settings) const;
   // Not used by the chain (its last step writes the output). Built anyway:
-  // without this program, LeakSanitizer's tracer crashes at exit (SIGSEGV in
-  // its stop-the-world) in several GL tests of the debug-asan preset on Mesa
-  // 22.3 llvmpipe, reproducibly; kept until that is understood.
+  // without it LeakSanitizer's tracer crashed at exit in several debug-asan GL
+  // tests. The cause was found later: LSan reads a garbage dynamic-TLS range
+  // (DTLS at 0x416f-0x1800005271) that Mesa's shader-cache code leaves, and
+  // the debug-asan test preset now runs with MESA_SHADER_CACHE_DISABLE; this
+  // program stays until the preset has run without it for a while.
   gl::Program present_program;
   gl::VertexArray fullscreen_vao;
   RenderSettings settings;

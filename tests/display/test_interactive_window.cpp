@@ -137,11 +137,12 @@ TEST(InteractiveWindow, SyntheticKeysToggleAMethodStepDeclutterSaveAndQuit) {
   std::filesystem::create_directories(dir);
   const std::string config = (dir / "window.toml").string();
   // Built-in terrain, the camera held (no scripted flight): the frame is still
-  // until a key changes something. A slow rate and no DISPLAY caution, so that
-  // frames over budget (ASan, a loaded machine) do not change it either.
+  // until a key changes something. A slow rate, no DISPLAY caution and no
+  // degrade policy (its scene-scale controller would redraw the scene smaller),
+  // so that frames over budget (ASan, a loaded machine) do not change it either.
   std::ofstream(config) << "[view]\nwidth_px = 320\nheight_px = 240\n[run]\nrate_hz = 5.0\nframes = 100000\n"
                            "caution_after_misses = 100000\ncapture_every = 0\nscripted_flight = false\noutput_dir = \""
-                        << dir.string() << "\"\n";
+                        << dir.string() << "\"\n[degrade]\nenabled = false\n";
   Svs svs;
   ASSERT_TRUE(svs.start({SVS_BINARY, "run", "--window", "--config", config}, (dir / "svs.log").string()));
 
