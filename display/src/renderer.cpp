@@ -172,9 +172,9 @@ struct Renderer::Impl {
   // Not used by the chain (its last step writes the output). Built anyway:
   // without it LeakSanitizer's tracer crashed at exit in several debug-asan GL
   // tests. The cause was found later: LSan reads a garbage dynamic-TLS range
-  // (DTLS at 0x416f-0x1800005271) that Mesa's shader-cache code leaves, and
-  // the debug-asan test preset now runs with MESA_SHADER_CACHE_DISABLE; this
-  // program stays until the preset has run without it for a while.
+  // (DTLS at 0x416f-0x1800005271) that Mesa's driver leaves; the debug-asan
+  // test preset now runs LSan with use_tls=0 (tests/lsan.supp). This program
+  // stays until the preset has run without it for a while.
   gl::Program present_program;
   gl::VertexArray fullscreen_vao;
   RenderSettings settings;
