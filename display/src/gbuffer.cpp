@@ -3,29 +3,6 @@
 #include <string>
 
 namespace svs::display {
-namespace {
-
-gl::Texture make_texture(int w, int h, GLenum internal_format) {
-  GLuint n = 0;
-  glGenTextures(1, &n);
-  glBindTexture(GL_TEXTURE_2D, n);
-  glTexStorage2D(GL_TEXTURE_2D, 1, internal_format, w, h);
-  // Nearest: passes read exact texels (depth jumps, layer ids must not blend).
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  return gl::Texture(n);
-}
-
-Status complete(const char* what, int w, int h) {
-  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (status == GL_FRAMEBUFFER_COMPLETE) return {};
-  return make_error(ErrorCode::kPlatform, std::string(what) + " framebuffer incomplete (" + std::to_string(w) +
-                                              "x" + std::to_string(h) + ", status " + std::to_string(status) + ")");
-}
-
-}  // namespace
 
 Result<GBuffer> GBuffer::create(int w, int h) {
   GBuffer g;
@@ -36,7 +13,7 @@ Result<GBuffer> GBuffer::create(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, g.fbo_.get());
   GLenum buffers[kGBufferTargets];
   for (int i = 0; i < kGBufferTargets; ++i) {
-    g.textures_[static_cast<std::size_t>(i)] = make_texture(w, h, formats[i]);
+    g.textures_[static_cast<std::size_t>(i)] = gl::make_texture_2d(formats[i], w, h, GL_NEAREST);  // passes read exact texels
     buffers[i] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
     glFramebufferTexture2D(GL_FRAMEBUFFER, buffers[i], GL_TEXTURE_2D, g.textures_[static_cast<std::size_t>(i)].get(), 0);
   }
@@ -45,29 +22,29 @@ Result<GBuffer> GBuffer::create(int w, int h) {
   glBindRenderbuffer(GL_RENDERBUFFER, g.depth_.get());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth_.get());
-  if (Status s = complete("G-buffer", w, h); !s) return s.error();
+  if (Status s = gl::framebuffer_complete("G-buffer", w, h); !s) return s.error();
 
   for (int i = 0; i < 2; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    g.colour_[k] = make_texture(w, h, GL_RGBA16F);
+    g.colour_[k] = gl::make_texture_2d(GL_RGBA16F, w, h, GL_NEAREST);
     // The DOF and volumetric passes sample between texels.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     g.colour_fbo_[k] = gl::make_framebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, g.colour_fbo_[k].get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.colour_[k].get(), 0);
-    if (Status s = complete("post-processing", w, h); !s) return s.error();
+    if (Status s = gl::framebuffer_complete("post-processing", w, h); !s) return s.error();
   }
 
   for (int i = 0; i < 2; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    g.half_[k] = make_texture(g.half_width(), g.half_height(), GL_RGBA16F);
+    g.half_[k] = gl::make_texture_2d(GL_RGBA16F, g.half_width(), g.half_height(), GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);  // upsampled bilinearly
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     g.half_fbo_[k] = gl::make_framebuffer();
     glBindFramebuffer(GL_FRAMEBUFFER, g.half_fbo_[k].get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.half_[k].get(), 0);
-    if (Status s = complete("half-resolution", g.half_width(), g.half_height()); !s) return s.error();
+    if (Status s = gl::framebuffer_complete("half-resolution", g.half_width(), g.half_height()); !s) return s.error();
   }
 
   return g;

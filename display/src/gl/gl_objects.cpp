@@ -12,6 +12,25 @@ VertexArray make_vertex_array() { GLuint n = 0; glGenVertexArrays(1, &n); return
 Framebuffer make_framebuffer() { GLuint n = 0; glGenFramebuffers(1, &n); return Framebuffer(n); }
 Renderbuffer make_renderbuffer() { GLuint n = 0; glGenRenderbuffers(1, &n); return Renderbuffer(n); }
 
+Texture make_texture_2d(GLenum internal_format, int w, int h, GLenum filter) {
+  GLuint n = 0;
+  glGenTextures(1, &n);
+  glBindTexture(GL_TEXTURE_2D, n);
+  glTexStorage2D(GL_TEXTURE_2D, 1, internal_format, w, h);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(filter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(filter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return Texture(n);
+}
+
+Status framebuffer_complete(const char* what, int w, int h) {
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status == GL_FRAMEBUFFER_COMPLETE) return {};
+  return make_error(ErrorCode::kPlatform, std::string(what) + " framebuffer incomplete (" + std::to_string(w) + "x" +
+                                              std::to_string(h) + ", status " + std::to_string(status) + ")");
+}
+
 namespace {
 
 std::string shader_log(GLuint shader) {

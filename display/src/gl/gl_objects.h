@@ -56,6 +56,11 @@ Buffer make_buffer();
 VertexArray make_vertex_array();
 Framebuffer make_framebuffer();
 Renderbuffer make_renderbuffer();
+// An immutable 2D texture with one level, clamped at its edges, filtered by `filter`.
+Texture make_texture_2d(GLenum internal_format, int width, int height, GLenum filter);
+
+// Error naming `what` and the size unless the bound framebuffer is complete.
+Status framebuffer_complete(const char* what, int width, int height);
 
 // Compiles and links shaders/<vertex> + shaders/<fragment>. A failure names
 // the file and line: "shaders/terrain.frag:12(3): error: ...".

@@ -9,31 +9,12 @@ namespace svs::display {
 
 namespace {
 
-gl::Texture make_target(int w, int h, GLenum format, GLenum filter) {
-  GLuint n = 0;
-  glGenTextures(1, &n);
-  glBindTexture(GL_TEXTURE_2D, n);
-  glTexStorage2D(GL_TEXTURE_2D, 1, format, w, h);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(filter));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(filter));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  return gl::Texture(n);
-}
-
 gl::Renderbuffer make_depth(int w, int h) {
   gl::Renderbuffer depth = gl::make_renderbuffer();
   glBindRenderbuffer(GL_RENDERBUFFER, depth.get());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
   return depth;
-}
-
-Status complete(const char* what, int w, int h) {
-  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-  if (status == GL_FRAMEBUFFER_COMPLETE) return {};
-  return make_error(ErrorCode::kPlatform, std::string(what) + " framebuffer incomplete (" + std::to_string(w) + "x" +
-                                              std::to_string(h) + ", status " + std::to_string(status) + ")");
 }
 
 // Builds a program whose fragment stage is generated text.
@@ -90,20 +71,20 @@ Result<SceneTargets> SceneTargets::create(int w, int h) {
   t.fbo_ = gl::make_framebuffer();
   glBindFramebuffer(GL_FRAMEBUFFER, t.fbo_.get());
   // Nearest: the after pass reads exact texels (depth jumps, layer ids must not blend).
-  t.colour_ = make_target(w, h, GL_RGBA8, GL_NEAREST);
-  t.surface_ = make_target(w, h, GL_RGBA32F, GL_NEAREST);
+  t.colour_ = gl::make_texture_2d(GL_RGBA8, w, h, GL_NEAREST);
+  t.surface_ = gl::make_texture_2d(GL_RGBA32F, w, h, GL_NEAREST);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.colour_.get(), 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t.surface_.get(), 0);
   const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
   glDrawBuffers(2, buffers);
   t.depth_ = make_depth(w, h);
-  if (Status s = complete("forward frame", w, h); !s) return s.error();
+  if (Status s = gl::framebuffer_complete("forward frame", w, h); !s) return s.error();
   t.scene_fbo_ = gl::make_framebuffer();
   glBindFramebuffer(GL_FRAMEBUFFER, t.scene_fbo_.get());
-  t.scene_ = make_target(w, h, GL_RGBA8, GL_LINEAR);  // the upscale filters it
+  t.scene_ = gl::make_texture_2d(GL_RGBA8, w, h, GL_LINEAR);  // the upscale filters it
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.scene_.get(), 0);
   t.scene_depth_ = make_depth(w, h);
-  if (Status s = complete("scene", w, h); !s) return s.error();
+  if (Status s = gl::framebuffer_complete("scene", w, h); !s) return s.error();
   return t;
 }
 

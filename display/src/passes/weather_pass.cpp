@@ -19,18 +19,6 @@ namespace svs::display {
 namespace {
 constexpr double kKtPerMps = 1.0 / 0.514444;
 
-gl::Texture make_texture_2d(GLenum internal_format, int w, int h, GLenum filter) {
-  GLuint n = 0;
-  glGenTextures(1, &n);
-  glBindTexture(GL_TEXTURE_2D, n);
-  glTexStorage2D(GL_TEXTURE_2D, 1, internal_format, w, h);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(filter));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(filter));
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  return gl::Texture(n);
-}
-
 // Crossing-number point in polygon, (lat, lon) vertices.
 bool inside_polygon(const std::vector<std::array<double, 2>>& poly, double lat, double lon) {
   bool in = false;
@@ -284,8 +272,8 @@ void WeatherLayers::Impl::build_post(const FrameContext& frame, const PostKey& k
   }
   const int w = static_cast<int>(nx), h = static_cast<int>(ny);
   if (!values.get() || built_nx != w || built_ny != h) {
-    values = make_texture_2d(GL_RGBA16F, w, h, GL_LINEAR);
-    mask = make_texture_2d(GL_R8, w, h, GL_NEAREST);
+    values = gl::make_texture_2d(GL_RGBA16F, w, h, GL_LINEAR);
+    mask = gl::make_texture_2d(GL_R8, w, h, GL_NEAREST);
     built_nx = w;
     built_ny = h;
   }
@@ -318,7 +306,7 @@ void WeatherLayers::prepare(const FrameContext& frame) {
   const ColourScale scale = weather_scale(s.quantity, s);
   if (!m.lut.get() || m.post_key.scale_max != s.wind_scale_max_kt) {
     const std::vector<std::uint8_t> lut = weather_lut_rgba(s, kWeatherLutSize);
-    if (!m.lut.get()) m.lut = make_texture_2d(GL_RGBA8, kWeatherLutSize, 3, GL_LINEAR);
+    if (!m.lut.get()) m.lut = gl::make_texture_2d(GL_RGBA8, kWeatherLutSize, 3, GL_LINEAR);
     glBindTexture(GL_TEXTURE_2D, m.lut.get());
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kWeatherLutSize, 3, GL_RGBA, GL_UNSIGNED_BYTE, lut.data());
   }
@@ -633,7 +621,7 @@ void WeatherLayers::draw_lens(const FrameContext& frame, GLuint output_framebuff
   // The region the lens shows: 2r / zoom around its centre, copied out of the output first.
   const int src = std::max(2, static_cast<int>(std::ceil(2.0 * r / s.lens_zoom)));
   if (m.lens_size != src) {
-    m.lens_texture = make_texture_2d(GL_RGBA8, src, src, GL_LINEAR);
+    m.lens_texture = gl::make_texture_2d(GL_RGBA8, src, src, GL_LINEAR);
     glBindFramebuffer(GL_FRAMEBUFFER, m.lens_fbo.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m.lens_texture.get(), 0);
     m.lens_size = src;
