@@ -16,6 +16,7 @@ add_library(svs_display
   src/terrain_coverage.cpp
   src/capture.cpp
   src/renderer.cpp
+  src/sea_surface.cpp
   src/gbuffer.cpp
   src/atmosphere.cpp
   src/terrain_vertices.cpp

@@ -1,7 +1,8 @@
 #version 320 es
 // Edge enhancement (global features), image space over the G-buffer:
-//  - silhouettes: the linear depth jumps within a 3x3 window by more than a
-//    threshold relative to the centre depth (so distant slopes, whose depth
+//  - silhouettes: a neighbour in the 3x3 window lies farther, by more than a
+//    threshold relative to its depth, than the surface through the centre and
+//    the opposite neighbour predicts (so slopes and plains, whose depth
 //    changes fast per pixel, do not light up), and terrain/sky boundaries;
 //  - ridges and valleys: normal variation across the window, signed by
 //    convexity (normal change along the position change): ridges light, valleys dark;
@@ -61,16 +62,22 @@ void main() {
 
   if (u_silhouettes) {
     // The nearer side of a jump draws the line: a pixel is on the silhouette
-    // when a neighbour is much farther (or sky) than it is.
-    // max over the window of (d - centre) / centre = (max d - centre) / centre: one division.
-    float farthest = centre_depth;
-    for (int y = -1; y <= 1; ++y) {
-      for (int x = -1; x <= 1; ++x) {
-        if (x != 0 || y != 0) farthest = max(farthest, position_at(ivec2(x, y) * u_silhouette_step).w);
-      }
+    // when a neighbour is much farther (or sky) than the surface through the
+    // centre and the opposite neighbour puts it. On a plane the inverse depth
+    // is affine in the image, so the opposite side predicts 1/d = 2/d_c - 1/d_opp:
+    // a flat sea or plain seen at a grazing angle (depth growing fast towards
+    // the horizon) is no silhouette, a ridge against what lies behind it is.
+    float w_centre = 1.0 / centre_depth;
+    bool jump = false;
+    for (int i = 0; i < 4; ++i) {  // the four opposite pairs of the 3x3 window
+      ivec2 o = (i == 0 ? ivec2(1, 0) : (i == 1 ? ivec2(0, 1) : (i == 2 ? ivec2(1, 1) : ivec2(1, -1)))) * u_silhouette_step;
+      float w_a = 1.0 / position_at(o).w, w_b = 1.0 / position_at(-o).w;
+      // d_a > (1 + threshold) d_predicted, in inverse depths (no division by a
+      // prediction that passes infinity: a plane reaching the horizon).
+      jump = jump || w_a * (1.0 + u_silhouette_threshold) < 2.0 * w_centre - w_b ||
+             w_b * (1.0 + u_silhouette_threshold) < 2.0 * w_centre - w_a;
     }
-    float jump = (farthest - centre_depth) / centre_depth;
-    if (applies && jump > u_silhouette_threshold) {
+    if (applies && jump) {
       float fade = 1.0 - smoothstep(0.5 * u_fade_distance_m, u_fade_distance_m, centre_depth);
       colour = mix(colour, u_silhouette_colour, opacity * max(fade, 0.35));
     }

@@ -26,7 +26,6 @@ uniform int u_shadows;
 
 layout(location = 0) out vec4 o_colour;
 
-const vec3 kWater = vec3(0.16, 0.30, 0.52);
 const vec3 kUnknownTerrain = vec3(0.55, 0.35, 0.55);
 
 float horizon_sine(int i) { return i < 4 ? v_horizon_0[i] : v_horizon_1[i - 4]; }

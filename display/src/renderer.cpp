@@ -6,6 +6,7 @@
 #include <optional>
 #include <string_view>
 
+#include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -27,6 +28,7 @@
 #include "svs/terrain/pyramid.h"
 #include "svs/terrain/tile_pager.h"
 #include "svs/core/units.h"
+#include "sea_surface.h"
 #include "terrain_vertices.h"
 
 #include <spdlog/spdlog.h>
@@ -176,6 +178,7 @@ struct Renderer::Impl {
   // test preset now runs LSan with use_tls=0 (tests/lsan.supp). This program
   // stays until the preset has run without it for a while.
   gl::Program present_program;
+  gl::Program sea_program;  // the deferred frame's sea (shaders/gbuffer_sea.frag)
   gl::VertexArray fullscreen_vao;
   RenderSettings settings;
   terrain::Geodetic scene_origin;
@@ -358,6 +361,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Platform& platform, int width
   auto present = gl::build_program("fullscreen.vert", "present.frag");
   if (!present) return present.error();
   impl->present_program = std::move(*present);
+  auto sea = gl::build_program("fullscreen_far.vert", "gbuffer_sea.frag");
+  if (!sea) return sea.error();
+  impl->sea_program = std::move(*sea);
   impl->fullscreen_vao = gl::make_vertex_array();
   if (Status s = gl::check("renderer setup"); !s) return s.error();
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
@@ -438,6 +444,7 @@ Result<RenderStats> Renderer::render(const FrameView& view) {
   frame.atmosphere_sky = m.sky.get();
   frame.atmosphere_max_distance_m = m.max_distance_m;
   frame.atmosphere_mie_g = m.mie_g;
+  frame.sea = sea_surface(camera, view.draw_terrain);
 
   // The passes this frame runs, in the configured order; the forward frame
   // unless one of them exists only in the deferred one.
@@ -598,6 +605,15 @@ Status Renderer::Impl::render_deferred(const FrameView& view, FrameContext& fram
     draw_lod(camera, eye_height_m, stats);
   } else if (draw_terrain) {
     stats.triangles = terrain->draw(camera, settings, frame.sun_direction, eye_height_m);
+  }
+  if (draw_terrain) {  // the sea where no terrain was drawn
+    glUseProgram(sea_program.get());
+    glUniformMatrix4fv(gl::uniform(sea_program, "u_inverse_view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(frame.inverse_view_projection));
+    glUniform2f(gl::uniform(sea_program, "u_texel"), 1.0f / static_cast<float>(g.width()),
+                1.0f / static_cast<float>(g.height()));
+    set_sea_uniforms(sea_program.get(), frame.sea);
+    draw_where_no_terrain(fullscreen_vao.get());
   }
   if (draw_terrain) coverage->run(g);
   else coverage->clear();

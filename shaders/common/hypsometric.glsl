@@ -1,6 +1,10 @@
 // Hypsometric tint: elevation -> colour, a cartographic scale from lowland
 // green through ochre and brown to rock grey and snow. Water (height <= 0.5 m)
 // and voids ("unknown terrain", magenta-grey hatch) are handled by the caller.
+
+// Water: DEM samples at sea level and the sea beyond the terrain (common/sea.glsl).
+const vec3 kWater = vec3(0.16, 0.30, 0.52);
+
 vec3 hypsometric_colour(float height_m) {
   const int kStops = 7;
   const float kHeights[kStops] = float[kStops](0.0, 150.0, 500.0, 1000.0, 1700.0, 2500.0, 3400.0);

@@ -3,6 +3,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
+#include "sea_surface.h"
 #include "svs/display/shader_source.h"
 
 namespace svs::display {
@@ -154,15 +155,8 @@ Status ForwardFrame::draw_sky(ForwardVariant& v, const FrameContext& frame) {
   }
   glUseProgram(v.sky->get());
   set_fragment_uniforms(v, v.sky->get(), frame);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);  // the far plane passes only where no terrain was drawn
-  glDepthMask(GL_FALSE);
-  glDisable(GL_BLEND);
-  glBindVertexArray(vao_.get());
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
+  set_sea_uniforms(v.sky->get(), frame.sea);
+  draw_where_no_terrain(vao_.get());
   glActiveTexture(GL_TEXTURE0);
   return {};
 }

@@ -122,6 +122,10 @@ Result<std::string> fused_fragment_source(const std::vector<FusedPart>& parts, F
   std::set<std::string> includes{"#include \"common/gbuffer.glsl\""};
   std::string bodies, calls;
   const bool fragment = source == FusedSource::kTerrainFragment || source == FusedSource::kSky;
+  if (source == FusedSource::kSky) {  // the sea where the view ray meets it
+    includes.insert("#include \"common/hypsometric.glsl\"");
+    includes.insert("#include \"common/sea.glsl\"");
+  }
   if (source == FusedSource::kTerrainFragment) {
     const auto terrain = lookup("gbuffer_terrain.frag");
     if (!terrain) return make_error(ErrorCode::kFormat, "no shader shaders/gbuffer_terrain.frag");
@@ -178,16 +182,15 @@ Result<std::string> fused_fragment_source(const std::vector<FusedPart>& parts, F
       break;
     case FusedSource::kSky:
       text +=
+          // The sea (common/sea.glsl) is a surface like the terrain's, with
+          // the void flag; the sky is layer 0 at kSkyDepth.
           "  v_uv = gl_FragCoord.xy * u_texel;\n"
-          "  u_albedo_own = vec4(0.0);\n"
-          "  u_normal_own = vec4(0.0);\n"
-          "  u_position_own = vec4(0.0, 0.0, 0.0, kSkyDepth);\n"
-          "  u_material_own = vec4(0.0);\n"
-          "  u_geo_own = vec4(0.0);\n"
-          "  fused_colour = vec4(0.0, 0.0, 0.0, 1.0);\n" +
+          "  bool sea = sea_or_sky_own();\n"
+          "  fused_colour = vec4(u_albedo_own.rgb, 1.0);\n" +
           calls +
-          "  o_colour = vec4(fused_colour.rgb, 0.0);\n"
-          "  o_surface = vec4(0.0, 0.0, 0.0, kSkyDepth);\n";
+          "  float haze = 8.0 * floor(clamp(fw_transmittance, 0.0, 1.0) * 31.0 + 0.5);\n"
+          "  o_colour = vec4(fused_colour.rgb, sea ? (kLayerWater + 4.0 + haze) / 255.0 : 0.0);\n"
+          "  o_surface = vec4(u_normal_own.xy, u_normal_own.w, u_position_own.w);\n";
       break;
   }
   text += "}\n";

@@ -9,6 +9,7 @@
 
 #include "gbuffer.h"
 #include "gl/gl_objects.h"
+#include "sea_surface.h"
 #include "svs/display/camera.h"
 #include <memory>
 #include <string>
@@ -40,6 +41,7 @@ struct FrameContext {
   GLuint atmosphere_sky = 0;
   double atmosphere_max_distance_m = 0.0;
   double atmosphere_mie_g = 0.8;
+  SeaSurface sea;  // where no terrain was drawn (sea_surface.h)
 };
 
 // Layers the surface passes apply to by default (terrain and water, not data glyphs).

@@ -1,0 +1,45 @@
+// The sea where no terrain was drawn (shaders/common/sea.glsl): the sea-level
+// surface as a sphere about the aircraft -- the local Gaussian radius of
+// curvature of WGS84, level with the geoid (MSL) under the aircraft -- so its
+// horizon is at the true dip angle for the eye's height. Over 400 km the
+// sphere departs from the ellipsoid by well under a metre of height, the
+// geoid by a few metres: far below a pixel at the horizon.
+#pragma once
+
+#include <glm/mat2x2.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "gl/gl_objects.h"
+#include "svs/display/camera.h"
+
+namespace svs::display {
+
+struct SeaSurface {
+  bool on = false;
+  glm::vec3 up{0.0f, 0.0f, 1.0f};  // unit, from the sphere's centre through the eye (scene ENU)
+  double radius_m = 0.0;           // R
+  double height_m = 0.0;           // h: the eye above the surface, at least kMinEyeHeightM
+  double surface_msl_m = 0.0;      // the surface's height above MSL (0, or just under an eye below MSL)
+  glm::vec3 view_forward{0.0f, 1.0f, 0.0f};
+  glm::vec2 geo_eye_deg{0.0f};     // the eye's latitude / longitude offset from the scene origin
+  glm::mat2 geo_per_m{0.0f};       // d(lat, lon) / d(east, north) at the eye
+
+  // The surface keeps at least this far under the eye: at 0 ft MSL and below
+  // (the Dead Sea is at -1,400 ft), the surface is just under the aircraft.
+  static constexpr double kMinEyeHeightM = 1.0;
+
+  // Sine of the horizon's dip below the eye's horizontal: sqrt(h (2R + h)) / (R + h).
+  double dip_sine() const;
+};
+
+// The sea for this camera; on = whether it may be drawn (the terrain is).
+SeaSurface sea_surface(const Camera& camera, bool on);
+
+void set_sea_uniforms(GLuint program, const SeaSurface& sea);
+
+// A far-plane triangle under the depth test (shaders/fullscreen_far.vert): shades
+// only the pixels no terrain covered; leaves the depth test on, the depth mask on.
+void draw_where_no_terrain(GLuint vao);
+
+}  // namespace svs::display
