@@ -22,6 +22,6 @@ void main() {
   o_albedo = vec4(kWater, 2.0 / 255.0);  // layer id: water (common/gbuffer.glsl)
   o_normal = vec4(p.normal, p.n_dot_v);
   o_position = vec4(p.eye_relative, p.view_depth);
-  o_material = vec4(1.0, 1.0, 1.0, 1.0);  // open to the sky, sunlit, no data (the void flag)
+  o_material = vec4(1.0, 1.0, 0.0, 0.5);  // open to the sky, sunlit, no void; a = 0.5: beyond the terrain (common/gbuffer.glsl)
   o_geo = p.geo_deg;
 }

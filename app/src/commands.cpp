@@ -60,18 +60,20 @@ Result<std::unique_ptr<DisplayView>> open_tool(const app::Config& cfg) {
 // A terrain gap found in the frame is annunciated by rendering it once more.
 Result<display::RenderStats> capture(display::Renderer& renderer, display::FrameView view,
                                      const symbology::Font* font, symbology::Declutter declutter,
-                                     const std::string& path) {
+                                     const std::string& path, bool below_terrain = false) {
   const display::Camera& camera = *view.camera;
   symbology::PfdState state = pose_pfd_state(camera.pose());
   DisplayState display_state;
   display_state.declutter = declutter;
+  display_state.below_terrain = below_terrain;
+  view.draw_terrain = view.draw_terrain && !below_terrain;
   add_display_state(state, display_state);
   symbology::Overlay overlay = font != nullptr ? pfd_overlay(camera, state, *font) : symbology::Overlay{};
   view.overlay = &overlay;
   auto stats = render_complete(renderer, view);
   if (!stats) return stats.error();
   renderer.finish();
-  if (auto coverage = renderer.read_terrain_coverage(); font != nullptr && coverage && coverage->gap) {
+  if (auto coverage = renderer.read_terrain_coverage(); font != nullptr && coverage && (coverage->gap || coverage->partial)) {
     display_state.coverage = *coverage;
     add_display_state(state, display_state);
     overlay = pfd_overlay(camera, state, *font);
@@ -105,10 +107,14 @@ int command_render(const app::Config& cfg) {
   DisplayView& tool = **opened;
   auto weather = load_weather(cfg);
   if (!weather) return fail(weather.error());
-  const display::Camera camera = make_camera(tool.scene, cfg);
+  display::Camera camera = make_camera(tool.scene, cfg);
+  const EyePlacement placed = place_eye_over_terrain(tool.scene.dem, camera.pose());  // as svs run places it
+  camera.set_pose(placed.eye);
+  if (placed.below_terrain) std::fprintf(stderr, "svs render: the pose is below the terrain: terrain removed\n");
   display::FrameView view = tool_view(camera, cfg.render, *weather);
   view.scene_scale = cfg.degrade.scale_max;  // no policy runs here: the fixed scale, as in svs replay
-  auto stats = capture(*tool.session.renderer, view, &tool.font, cfg.symbology.declutter, cfg.render_output);
+  auto stats = capture(*tool.session.renderer, view, &tool.font, cfg.symbology.declutter, cfg.render_output,
+                       placed.below_terrain);
   if (!stats) return fail(stats.error());
   std::printf("svs render: %s (%lldx%lld, %zu triangles, stride %d, DEM %s)\n", cfg.render_output.c_str(),
               static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
@@ -373,14 +379,20 @@ int command_run(const app::Config& cfg) {
     std::printf("svs run: %llu frames outside the terrain database (TERRAIN UNAVAILABLE)\n",
                 static_cast<unsigned long long>(loop.frames_outside_terrain()));
   }
-  char numbers[448];
+  if (loop.frames_below_terrain() > 0) {
+    std::printf("svs run: %llu frames with the aircraft below the terrain (terrain removed, BELOW TERRAIN)\n",
+                static_cast<unsigned long long>(loop.frames_below_terrain()));
+  }
+  char numbers[512];
   std::snprintf(numbers, sizeof numbers,
                 "\"width_px\": %lld, \"height_px\": %lld, \"triangles\": %zu, \"stride\": %d, \"remeshes\": %zu, "
-                "\"frames_outside_terrain\": %llu, \"discrete_errors\": %zu, \"display_cautions\": %llu, "
+                "\"frames_outside_terrain\": %llu, \"frames_below_terrain\": %llu, \"discrete_errors\": %zu, "
+                "\"display_cautions\": %llu, "
                 "\"scene_scale\": {\"mean\": %.4f, \"min\": %.4f, \"changes\": %llu}",
                 static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
                 scene->mesh.triangle_count(), scene->mesh.stride, loop.remeshes(),
-                static_cast<unsigned long long>(loop.frames_outside_terrain()), discrete_errors,
+                static_cast<unsigned long long>(loop.frames_outside_terrain()),
+                static_cast<unsigned long long>(loop.frames_below_terrain()), discrete_errors,
                 static_cast<unsigned long long>(loop.health().cautions_raised()), loop.scene_scale().mean(),
                 loop.scene_scale().min, static_cast<unsigned long long>(loop.degrade().scale_changes()));
   std::string events = "[";

@@ -60,6 +60,12 @@ void add_display_state(symbology::PfdState& s, const DisplayState& display) {
     s.terrain_gap_px =
         symbology::Point{static_cast<float>(display.coverage.gap_x_px), static_cast<float>(display.coverage.gap_y_px)};
   }
+  s.below_terrain = display.below_terrain;
+  s.terrain_partial = display.coverage.partial;
+  if (display.coverage.partial) {
+    s.terrain_partial_px = symbology::Point{static_cast<float>(display.coverage.partial_x_px),
+                                            static_cast<float>(display.coverage.partial_y_px)};
+  }
 }
 
 FrameInputs frame_inputs(const datalink::StateSnapshot& snap, const DisplayState& display) {

@@ -1,11 +1,13 @@
 #include "svs/app/frame_loop.h"
 
+#include <algorithm>
 #include <cassert>
 #include <utility>
 
 #include <spdlog/spdlog.h>
 
 #include "svs/app/layers.h"
+#include "svs/core/units.h"
 #include "svs/symbology/pfd.h"
 
 namespace svs::app {
@@ -104,6 +106,31 @@ void FrameLoop::keep_mesh_around_eye() {
   ++remeshes_;
 }
 
+EyePlacement place_eye_over_terrain(const terrain::DemGrid& dem, const display::AircraftPose& pose) {
+  EyePlacement p{pose, false};
+  if (auto ground = dem.sample(pose.lat_deg, pose.lon_deg)) {  // none off the DEM, or for a pyramid
+    p.below_terrain = pose.altitude_ft_msl * units::kFeetToMetres < *ground - FrameLoop::kBelowTerrainFaultM;
+    if (!p.below_terrain) {
+      p.eye.altitude_ft_msl =
+          std::max(pose.altitude_ft_msl, (*ground + FrameLoop::kEyeAboveTerrainM) * units::kMetresToFeet);
+    }
+  }
+  return p;
+}
+
+void FrameLoop::place_eye(const display::AircraftPose& pose) {
+  const EyePlacement placed = place_eye_over_terrain(scene_.dem, pose);
+  const bool below = placed.below_terrain;
+  if (below != state_.below_terrain) {
+    spdlog::warn("{}: {}", options_.log_name,
+                 below ? "aircraft below the terrain database: terrain removed (position or altitude fault)"
+                       : "aircraft above the terrain again: terrain restored");
+  }
+  state_.below_terrain = below;
+  if (below) ++frames_below_terrain_;
+  camera_.set_pose(placed.eye);
+}
+
 Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const FrameOptions& frame) {
   FrameOutcome out;
   out.inputs = frame_inputs(snap, state_);
@@ -113,12 +140,12 @@ Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const 
     // The datalink's weather replaces the configured file's once it has some.
     if (in.weather_grid || in.hazards) weather_ = {in.weather_grid, in.hazards};
   }
-  if (in.pose) camera_.set_pose(*in.pose);
+  if (in.pose) place_eye(*in.pose);
   keep_mesh_around_eye();
   add_display_state(out.inputs.pfd, state_);  // again: leaving or regaining the terrain shows from this frame
   const symbology::Overlay overlay = pfd_overlay(camera_, in.pfd, font_);
   out.inputs_done = Clock::now();
-  out.terrain_drawn = in.pose.has_value() && frame.svs_enabled;
+  out.terrain_drawn = in.pose.has_value() && frame.svs_enabled && !state_.below_terrain;
   auto stats = renderer_.render(view(&overlay, out.terrain_drawn, frame.profile));
   if (!stats) return stats.error();
   out.submitted = Clock::now();

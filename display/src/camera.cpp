@@ -95,7 +95,9 @@ double Camera::vertical_fov_deg() const {
 
 glm::dmat4 Camera::projection() const {
   const double aspect = static_cast<double>(width_px_) / static_cast<double>(height_px_);
-  return glm::perspective(glm::radians(vertical_fov_deg()), aspect, options_.near_m, options_.far_m);
+  // Reversed Z in [0, 1] (gl::set_depth_convention): glm's zero-to-one
+  // perspective with the planes swapped puts the near plane at 1, the far at 0.
+  return glm::perspectiveRH_ZO(glm::radians(vertical_fov_deg()), aspect, options_.far_m, options_.near_m);
 }
 
 double Camera::pixels_per_radian() const {

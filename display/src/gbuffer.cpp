@@ -18,10 +18,7 @@ Result<GBuffer> GBuffer::create(int w, int h) {
     glFramebufferTexture2D(GL_FRAMEBUFFER, buffers[i], GL_TEXTURE_2D, g.textures_[static_cast<std::size_t>(i)].get(), 0);
   }
   glDrawBuffers(kGBufferTargets, buffers);
-  g.depth_ = gl::make_renderbuffer();
-  glBindRenderbuffer(GL_RENDERBUFFER, g.depth_.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth_.get());
+  g.depth_ = gl::make_depth_renderbuffer(w, h);
   if (Status s = gl::framebuffer_complete("G-buffer", w, h); !s) return s.error();
 
   for (int i = 0; i < 2; ++i) {

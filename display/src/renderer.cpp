@@ -315,14 +315,14 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Platform& platform, int width
   impl->height = height_px;
   impl->output_fbo = gl::make_framebuffer();
   impl->output_colour = gl::make_renderbuffer();
-  impl->output_depth = gl::make_renderbuffer();
   glBindRenderbuffer(GL_RENDERBUFFER, impl->output_colour.get());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_px, height_px);
-  glBindRenderbuffer(GL_RENDERBUFFER, impl->output_depth.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width_px, height_px);
   glBindFramebuffer(GL_FRAMEBUFFER, impl->output_fbo.get());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, impl->output_colour.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, impl->output_depth.get());
+  impl->output_depth = gl::make_depth_renderbuffer(width_px, height_px);
+  if (!gl::set_depth_convention()) {
+    spdlog::warn("GL_EXT_clip_control missing: reversed-Z depth at fixed-point precision (distant terrain may fight)");
+  }
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
     return make_error(ErrorCode::kPlatform, "output framebuffer incomplete (" + std::to_string(width_px) + "x" +
                                                 std::to_string(height_px) + ")");

@@ -69,7 +69,7 @@ void set_sea_uniforms(GLuint program, const SeaSurface& sea) {
 
 void draw_where_no_terrain(GLuint vao) {
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);  // the far plane passes only where no terrain was drawn
+  glDepthFunc(gl::kDepthNearerOrEqual);  // the far plane passes only where no terrain was drawn
   glDepthMask(GL_FALSE);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
@@ -77,7 +77,7 @@ void draw_where_no_terrain(GLuint vao) {
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
   glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(gl::kDepthNearer);
 }
 
 }  // namespace svs::display

@@ -3,7 +3,8 @@
 //   u_normal   RGBA16F xyz unit normal (scene ENU), w = n·v (towards the eye)
 //   u_position RGBA32F xyz position relative to the eye (scene ENU, metres), w = linear view depth
 //                      (kSkyDepth where nothing was drawn)
-//   u_material RGBA8   r = ambient occlusion, g = sun visibility, b = void flag, a = 1 on geometry
+//   u_material RGBA8   r = ambient occlusion, g = sun visibility, b = void flag (interpolated: > 0.5),
+//                      a = 1 on terrain, 0.5 on the sea beyond the terrain (common/sea.glsl), 0 sky
 //   u_geo      RG32F   latitude / longitude offset from the scene origin, degrees
 //
 // Where the G-buffer values come from (the frame: docs/performance.md "The frame"):
@@ -11,8 +12,8 @@
 //   SVS_FORWARD_FRAGMENT the terrain's (or the sky's) own fragment: the values are
 //                        globals the generated shader fills before the passes run;
 //   SVS_FORWARD_TARGETS  a full-screen pass over the forward frame's two targets:
-//                        u_colour (rgb, a = layer id + 4 * void flag + 8 * transmittance
-//                        x 31, / 255) and
+//                        u_colour (rgb, a = layer id + 4 * void flag + 8 * beyond flag
+//                        + 16 * transmittance x 15, / 255) and
 //                        u_surface RGBA32F (n.x, n.y, n.v, linear view depth); the
 //                        position is rebuilt from the depth and the pixel's view ray.
 
@@ -53,8 +54,8 @@ vec4 fw_at(int s, vec2 uv) {
 #define OWN(s) fw_at(s, v_uv)
 #define NEIGHBOUR(s, offset) fw_at(s, v_uv + vec2(offset) * u_texel)
 #define layer_here() mod(floor(texture(u_colour, v_uv).a * 255.0 + 0.5), 4.0)
-// The colour's alpha byte: layer id (bits 0-1), void flag (bit 2), transmittance x 31 (bits 3-7).
-float forward_transmittance() { return floor(floor(texture(u_colour, v_uv).a * 255.0 + 0.5) / 8.0) / 31.0; }
+// The colour's alpha byte: layer id (bits 0-1), void flag (bit 2), beyond flag (bit 3), transmittance x 15 (bits 4-7).
+float forward_transmittance() { return floor(floor(texture(u_colour, v_uv).a * 255.0 + 0.5) / 16.0) / 15.0; }
 #else
 uniform sampler2D u_albedo;
 uniform sampler2D u_normal;

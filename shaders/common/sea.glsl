@@ -3,8 +3,8 @@
 // the pixel's view ray. Its horizon sits at the dip angle of the eye's height
 // (geometric, no refraction), beyond the mesh's edge and beyond every DEM,
 // and the ground under the nose is never a hole. The surface is terrain the
-// display does not have: its pixels carry the void flag, so the view's coverage
-// (svs/display/terrain_coverage.h) annunciates TERRAIN UNAVAILABLE.
+// display does not have: its pixels carry the beyond flag, so the view's
+// coverage (svs/display/terrain_coverage.h) annunciates TERRAIN PARTIAL.
 // Values from display/src/sea_surface.cpp; needs kWater (common/hypsometric.glsl)
 // and u_inverse_view_projection declared before it.
 
@@ -58,7 +58,7 @@ bool sea_or_sky_own() {
   u_albedo_own = vec4(kWater, kLayerWater / 255.0);
   u_normal_own = vec4(p.normal, p.n_dot_v);
   u_position_own = vec4(p.eye_relative, p.view_depth);
-  u_material_own = vec4(1.0, 1.0, 1.0, 1.0);  // open to the sky, sunlit, no data
+  u_material_own = vec4(1.0, 1.0, 0.0, 1.0);  // open to the sky, sunlit, no void (the beyond bit is the caller's)
   u_geo_own = vec4(p.geo_deg, 0.0, 0.0);
   return true;
 }

@@ -469,9 +469,11 @@ std::vector<std::string> pfd_flags(const PfdState& s) {
   if (!s.altitude_ft.good()) flags.push_back(flag_for("ALT", s.altitude_ft.validity));
   if (!s.vs_fpm.good()) flags.push_back(flag_for("VS", s.vs_fpm.validity));
   if (s.position != Validity::kValid) flags.push_back(flag_for("GPS", s.position));
-  const bool svs = attitude_good(s) && s.position == Validity::kValid;
+  const bool svs = attitude_good(s) && s.position == Validity::kValid && !s.below_terrain;
   if (!svs) flags.emplace_back("SVS UNAVAILABLE");
   else if (s.terrain_unavailable) flags.emplace_back("TERRAIN UNAVAILABLE");  // moot once the terrain is removed
+  else if (s.terrain_partial) flags.emplace_back("TERRAIN PARTIAL");
+  if (s.below_terrain) flags.emplace_back("BELOW TERRAIN");
   if (s.display_degraded) flags.emplace_back("DISPLAY");
   return flags;
 }
@@ -608,17 +610,22 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
   if (!s.modes.empty()) draw_modes(c, s, l);
   if (s.marker != MarkerBeacon::kNone) draw_marker(c, s.marker, l.marker);
 
-  if (!attitude_good(s) || s.position != Validity::kValid) {
-    c.flag("SVS UNAVAILABLE", kAmber, l.centre.x, (l.svs_flag.y0 + l.svs_flag.y1) / 2.0f);
-  } else if (s.terrain_unavailable) {
-    // Where the database has the gap, kept inside the attitude area clear of the tapes.
+  if (!attitude_good(s) || s.position != Validity::kValid || s.below_terrain) {
+    const float y = (l.svs_flag.y0 + l.svs_flag.y1) / 2.0f;
+    c.flag("SVS UNAVAILABLE", kAmber, l.centre.x, y);
+    if (s.below_terrain) c.flag("BELOW TERRAIN", kAmber, l.centre.x, y + 34.0f * u, 0.9f);  // why
+  } else if (s.terrain_unavailable || s.terrain_partial) {
+    // Where the database has the gap (or the view its part beyond the
+    // terrain), kept inside the attitude area clear of the tapes.
+    const char* text = s.terrain_unavailable ? "TERRAIN UNAVAILABLE" : "TERRAIN PARTIAL";
+    const std::optional<Point>& where = s.terrain_unavailable ? s.terrain_gap_px : s.terrain_partial_px;
     Point at{(l.terrain_flag.x0 + l.terrain_flag.x1) / 2.0f, (l.terrain_flag.y0 + l.terrain_flag.y1) / 2.0f};
-    if (s.terrain_gap_px) {
-      const float half_w = c.flag_box("TERRAIN UNAVAILABLE", 0.0f, 0.0f, 1.0f).x1 + 4.0f * u;
-      at = {std::clamp(s.terrain_gap_px->x, l.attitude.x0 + half_w, l.attitude.x1 - half_w),
-            std::clamp(s.terrain_gap_px->y, l.attitude.y0 + 20.0f * u, l.attitude.y1 - 20.0f * u)};
+    if (where) {
+      const float half_w = c.flag_box(text, 0.0f, 0.0f, 1.0f).x1 + 4.0f * u;
+      at = {std::clamp(where->x, l.attitude.x0 + half_w, l.attitude.x1 - half_w),
+            std::clamp(where->y, l.attitude.y0 + 20.0f * u, l.attitude.y1 - 20.0f * u)};
     }
-    c.flag("TERRAIN UNAVAILABLE", kAmber, at.x, at.y);
+    c.flag(text, kAmber, at.x, at.y);
   }
   if (s.display_degraded) {
     c.flag("DISPLAY", kAmber, (l.display_flag.x0 + l.display_flag.x1) / 2.0f, (l.display_flag.y0 + l.display_flag.y1) / 2.0f);

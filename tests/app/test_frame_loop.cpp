@@ -4,10 +4,14 @@
 // is re-meshed when the aircraft comes back.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "svs/app/frame_loop.h"
 #include "svs/app/scene.h"
 #include "svs/app/session.h"
+#include "svs/core/units.h"
 #include "svs/datalink/state_store.h"
+#include "svs/symbology/pfd.h"
 #include "test_data.h"
 
 using namespace svs;
@@ -92,4 +96,49 @@ TEST(FrameLoop, InvalidPositionRemovesTheTerrainWithoutEndingTheLoop) {
   ASSERT_TRUE(frame.ok());
   EXPECT_FALSE(frame->terrain_drawn);
   EXPECT_FALSE(frame->inputs.pose.has_value());
+}
+
+// A position under the terrain (here: 1,500 ft inside Kauai's western ridge,
+// whose DEM is about 1,000 m high there) is a data fault: terrain removed,
+// SVS UNAVAILABLE with BELOW TERRAIN, counted; a little under the surface
+// (within the DEM's error) the eye is drawn just above it instead.
+TEST(FrameLoop, EyeBelowTheTerrainRemovesItAndSaysWhy) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  auto rig = open_rig(test::shared_file("dem/N22W160.hgt"), 22.07, -159.50);
+  ASSERT_NE(rig, nullptr);
+  display::Camera camera = make_camera(rig->scene, rig->cfg);
+  FrameLoop loop(rig->scene, rig->cfg, *rig->session.renderer, rig->font, camera, {.degrade = false});
+  datalink::StateStore store;
+  auto ground = rig->scene.dem.sample(22.07, -159.50);
+  ASSERT_TRUE(ground.ok());
+  ASSERT_GT(*ground, 500.0);
+  const auto at_height = [&](double metres) {
+    const TimePoint now = Clock::now();
+    store.publish_position({22.07, -159.50, metres * units::kMetresToFeet}, now, now);
+    store.publish_attitude({0.0, 0.0, 0.0}, now, now);
+    return store.snapshot(now);
+  };
+
+  auto inside = loop.step(at_height(*ground - 200.0));
+  ASSERT_TRUE(inside.ok()) << inside.error().message;
+  EXPECT_FALSE(inside->terrain_drawn);
+  EXPECT_TRUE(inside->inputs.pfd.below_terrain);
+  const auto flags = symbology::pfd_flags(inside->inputs.pfd);
+  EXPECT_NE(std::find(flags.begin(), flags.end(), "BELOW TERRAIN"), flags.end());
+  EXPECT_NE(std::find(flags.begin(), flags.end(), "SVS UNAVAILABLE"), flags.end());
+  EXPECT_EQ(loop.frames_below_terrain(), 1u);
+
+  // 10 m under the DEM's surface: within its error, drawn from 2 m above it.
+  auto just_under = loop.step(at_height(*ground - 10.0));
+  ASSERT_TRUE(just_under.ok());
+  EXPECT_TRUE(just_under->terrain_drawn);
+  EXPECT_FALSE(just_under->inputs.pfd.below_terrain);
+  EXPECT_NEAR(camera.pose().altitude_ft_msl * units::kFeetToMetres, *ground + FrameLoop::kEyeAboveTerrainM, 0.01);
+  EXPECT_EQ(loop.frames_below_terrain(), 1u);
+
+  // Above it: as received.
+  auto above = loop.step(at_height(*ground + 300.0));
+  ASSERT_TRUE(above.ok());
+  EXPECT_TRUE(above->terrain_drawn);
+  EXPECT_NEAR(camera.pose().altitude_ft_msl * units::kFeetToMetres, *ground + 300.0, 0.01);
 }

@@ -71,14 +71,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   display::gl::Framebuffer fbo = display::gl::make_framebuffer();
-  display::gl::Renderbuffer colour = display::gl::make_renderbuffer(), depth = display::gl::make_renderbuffer();
+  display::gl::Renderbuffer colour = display::gl::make_renderbuffer();
   glBindRenderbuffer(GL_RENDERBUFFER, colour.get());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, kW, kH);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, kW, kH);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
+  display::gl::Renderbuffer depth = display::gl::make_depth_renderbuffer(kW, kH);
+  display::gl::set_depth_convention();  // the pass draws with the renderer's reversed Z
   auto pass = display::TerrainLodPass::create();
   if (!pass) {
     std::fprintf(stderr, "bench_lod_flight: %s\n", pass.error().message.c_str());

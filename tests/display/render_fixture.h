@@ -2,10 +2,12 @@
 // drawn by the real renderer on whatever Platform the test opened.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 
 #include "svs/display/camera.h"
+#include "svs/display/platform.h"
 #include "svs/display/renderer.h"
 #include "svs/symbology/attitude.h"
 #include "svs/terrain/dem_readers.h"
@@ -42,6 +44,25 @@ inline Result<KauaiScene> load_kauai(std::size_t max_triangles = 200000,
   if (!mesh) return mesh.error();
   scene.mesh = std::move(*mesh);
   return scene;
+}
+
+// A headless renderer with the Kauai scene attached, for a test suite's
+// set-up; null when EGL or the DEM is missing (SetUp then skips or fails).
+struct KauaiWorld {
+  std::unique_ptr<display::Platform> platform;
+  std::unique_ptr<display::Renderer> renderer;
+  KauaiScene scene;
+};
+inline std::unique_ptr<KauaiWorld> open_kauai_world(int width_px, int height_px, std::size_t max_triangles) {
+  if (!std::filesystem::exists(shared_file("dem/N22W160.hgt"))) return nullptr;
+  auto platform = display::create_headless_platform();
+  if (!platform) return nullptr;
+  auto renderer = display::Renderer::create(**platform, width_px, height_px);
+  auto scene = load_kauai(max_triangles);
+  if (!renderer || !scene) return nullptr;
+  auto world = std::make_unique<KauaiWorld>(KauaiWorld{std::move(*platform), std::move(*renderer), std::move(*scene)});
+  if (!world->renderer->set_terrain(world->scene.mesh, *world->scene.frame, &world->scene.dem)) return nullptr;
+  return world;
 }
 
 // Renders one frame of the scene at a pose; leaves it in the renderer.

@@ -56,24 +56,9 @@ NearFar near_far_difference(const Image& on, const Image& off, const FloatImage&
 }
 
 
-struct World {
-  std::unique_ptr<Platform> platform;
-  std::unique_ptr<Renderer> renderer;
-  KauaiScene scene;
-};
-
 class RenderingMethods : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    if (!std::filesystem::exists(shared_file("dem/N22W160.hgt"))) return;
-    auto platform = create_headless_platform();
-    if (!platform) return;
-    auto renderer = Renderer::create(**platform, kW, kH);
-    auto scene = load_kauai(60000);
-    if (!renderer || !scene) return;
-    world_ = new World{std::move(*platform), std::move(*renderer), std::move(*scene)};
-    (void)world_->renderer->set_terrain(world_->scene.mesh, *world_->scene.frame, &world_->scene.dem);
-  }
+  static void SetUpTestSuite() { world_ = open_kauai_world(kW, kH, 60000).release(); }
   static void TearDownTestSuite() {
     delete world_;
     world_ = nullptr;
@@ -117,9 +102,9 @@ class RenderingMethods : public ::testing::Test {
     EXPECT_GT(d.far_mean, 2.0 * d.near_mean + 5.0) << method << ": near " << d.near_mean << ", far " << d.far_mean;
   }
 
-  static World* world_;
+  static KauaiWorld* world_;
 };
-World* RenderingMethods::world_ = nullptr;
+KauaiWorld* RenderingMethods::world_ = nullptr;
 
 }  // namespace
 

@@ -27,14 +27,12 @@ Target make_target() {
   Target t;
   t.fbo = gl::make_framebuffer();
   t.colour = gl::make_renderbuffer();
-  t.depth = gl::make_renderbuffer();
   glBindRenderbuffer(GL_RENDERBUFFER, t.colour.get());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, kW, kH);
-  glBindRenderbuffer(GL_RENDERBUFFER, t.depth.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, kW, kH);
   glBindFramebuffer(GL_FRAMEBUFFER, t.fbo.get());
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.colour.get());
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth.get());
+  t.depth = gl::make_depth_renderbuffer(kW, kH);
+  gl::set_depth_convention();  // the pass draws with the renderer's reversed Z
   return t;
 }
 

@@ -1,6 +1,9 @@
 #include "gl/gl_objects.h"
 
+#include <EGL/egl.h>
+
 #include <cstdio>
+#include <string_view>
 #include <vector>
 
 #include "svs/display/shader_source.h"
@@ -11,6 +14,32 @@ Buffer make_buffer() { GLuint n = 0; glGenBuffers(1, &n); return Buffer(n); }
 VertexArray make_vertex_array() { GLuint n = 0; glGenVertexArrays(1, &n); return VertexArray(n); }
 Framebuffer make_framebuffer() { GLuint n = 0; glGenFramebuffers(1, &n); return Framebuffer(n); }
 Renderbuffer make_renderbuffer() { GLuint n = 0; glGenRenderbuffers(1, &n); return Renderbuffer(n); }
+
+Renderbuffer make_depth_renderbuffer(int w, int h) {
+  Renderbuffer depth = make_renderbuffer();
+  glBindRenderbuffer(GL_RENDERBUFFER, depth.get());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
+  return depth;
+}
+
+bool set_depth_convention() {
+  glClearDepthf(kDepthFar);
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  bool found = false;
+  for (GLint i = 0; i < count && !found; ++i) {
+    const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+    found = e != nullptr && std::string_view(e) == "GL_EXT_clip_control";
+  }
+  if (!found) return false;
+  using ClipControl = void (*)(GLenum origin, GLenum depth);
+  const auto clip_control = reinterpret_cast<ClipControl>(eglGetProcAddress("glClipControlEXT"));
+  if (clip_control == nullptr) return false;
+  constexpr GLenum kLowerLeft = 0x8CA1, kZeroToOne = 0x935F;  // GL_LOWER_LEFT_EXT, GL_ZERO_TO_ONE_EXT
+  clip_control(kLowerLeft, kZeroToOne);
+  return true;
+}
 
 Texture make_texture_2d(GLenum internal_format, int w, int h, GLenum filter) {
   GLuint n = 0;

@@ -59,6 +59,21 @@ Renderbuffer make_renderbuffer();
 // An immutable 2D texture with one level, clamped at its edges, filtered by `filter`.
 Texture make_texture_2d(GLenum internal_format, int width, int height, GLenum filter);
 
+// Depth (docs/rendering.md "Depth"): reversed Z into a float buffer, the
+// near plane at depth 1 and the far one at 0, so depth precision is relative
+// to the distance everywhere (a 0.3 m near plane keeps the ground under the
+// nose at 0 ft without distant ridges fighting). Camera::projection() maps so.
+inline constexpr GLenum kDepthNearer = GL_GREATER;        // a fragment nearer than what is drawn passes
+inline constexpr GLenum kDepthNearerOrEqual = GL_GEQUAL;
+inline constexpr GLfloat kDepthFar = 0.0f;                // what depth buffers are cleared to
+// A 32-bit float depth renderbuffer attached to the bound framebuffer.
+Renderbuffer make_depth_renderbuffer(int width, int height);
+// Once per context: depth in [0, 1] straight from clip z (GL_EXT_clip_control,
+// which Mesa, NVIDIA, AMD, Intel and recent Mali drivers have), and the clear
+// depth at the far plane. Without the extension the projection still works, at
+// a fixed-point-like precision: false is returned and the caller says so.
+bool set_depth_convention();
+
 // Error naming `what` and the size unless the bound framebuffer is complete.
 Status framebuffer_complete(const char* what, int width, int height);
 

@@ -10,14 +10,6 @@ namespace svs::display {
 
 namespace {
 
-gl::Renderbuffer make_depth(int w, int h) {
-  gl::Renderbuffer depth = gl::make_renderbuffer();
-  glBindRenderbuffer(GL_RENDERBUFFER, depth.get());
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
-  return depth;
-}
-
 // Builds a program whose fragment stage is generated text.
 Result<gl::Program> build_generated(const char* vertex, const std::string& file, const std::string& text) {
   const ShaderLookup embedded = embedded_shader_lookup();
@@ -78,13 +70,13 @@ Result<SceneTargets> SceneTargets::create(int w, int h) {
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, t.surface_.get(), 0);
   const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
   glDrawBuffers(2, buffers);
-  t.depth_ = make_depth(w, h);
+  t.depth_ = gl::make_depth_renderbuffer(w, h);
   if (Status s = gl::framebuffer_complete("forward frame", w, h); !s) return s.error();
   t.scene_fbo_ = gl::make_framebuffer();
   glBindFramebuffer(GL_FRAMEBUFFER, t.scene_fbo_.get());
   t.scene_ = gl::make_texture_2d(GL_RGBA8, w, h, GL_LINEAR);  // the upscale filters it
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.scene_.get(), 0);
-  t.scene_depth_ = make_depth(w, h);
+  t.scene_depth_ = gl::make_depth_renderbuffer(w, h);
   if (Status s = gl::framebuffer_complete("scene", w, h); !s) return s.error();
   return t;
 }

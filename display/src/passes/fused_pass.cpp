@@ -176,20 +176,20 @@ Result<std::string> fused_fragment_source(const std::vector<FusedPart>& parts, F
           "  fused_colour = vec4(u_albedo_own.rgb, 1.0);\n" +
           calls +
           "  float void_bit = u_material_own.b > 0.5 ? 4.0 : 0.0;\n"
-          "  float haze = 8.0 * floor(clamp(fw_transmittance, 0.0, 1.0) * 31.0 + 0.5);\n"
+          "  float haze = 16.0 * floor(clamp(fw_transmittance, 0.0, 1.0) * 15.0 + 0.5);\n"
           "  o_colour = vec4(fused_colour.rgb, (layer_here() + void_bit + haze) / 255.0);\n"
           "  o_surface = vec4(u_normal_own.xy, u_normal_own.w, u_position_own.w);\n";
       break;
     case FusedSource::kSky:
       text +=
           // The sea (common/sea.glsl) is a surface like the terrain's, with
-          // the void flag; the sky is layer 0 at kSkyDepth.
+          // the beyond flag; the sky is layer 0 at kSkyDepth.
           "  v_uv = gl_FragCoord.xy * u_texel;\n"
           "  bool sea = sea_or_sky_own();\n"
           "  fused_colour = vec4(u_albedo_own.rgb, 1.0);\n" +
           calls +
-          "  float haze = 8.0 * floor(clamp(fw_transmittance, 0.0, 1.0) * 31.0 + 0.5);\n"
-          "  o_colour = vec4(fused_colour.rgb, sea ? (kLayerWater + 4.0 + haze) / 255.0 : 0.0);\n"
+          "  float haze = 16.0 * floor(clamp(fw_transmittance, 0.0, 1.0) * 15.0 + 0.5);\n"
+          "  o_colour = vec4(fused_colour.rgb, sea ? (kLayerWater + 8.0 + haze) / 255.0 : 0.0);\n"
           "  o_surface = vec4(u_normal_own.xy, u_normal_own.w, u_position_own.w);\n";
       break;
   }

@@ -74,7 +74,7 @@ void LayerDraw::begin(const FrameContext& frame) {
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
+  glDepthFunc(gl::kDepthNearerOrEqual);
   glDisable(GL_CULL_FACE);
 }
 

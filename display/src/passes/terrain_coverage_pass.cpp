@@ -62,7 +62,7 @@ void TerrainCoveragePass::draw(GLuint texture, bool packed, int width_px, int he
 
 Result<TerrainCoverage> TerrainCoveragePass::read(int width_px, int height_px) {
   constexpr int kCells = TerrainCoverage::kColumns * TerrainCoverage::kRows;
-  std::vector<float> share(kCells, 0.0f);
+  std::vector<float> share(kCells, 0.0f), beyond(kCells, 0.0f);
   if (measured_) {
     std::vector<std::uint8_t> rgba(static_cast<std::size_t>(kCells) * 4);
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
@@ -74,10 +74,11 @@ Result<TerrainCoverage> TerrainCoveragePass::read(int width_px, int height_px) {
         const std::size_t src = (static_cast<std::size_t>(TerrainCoverage::kRows - 1 - row) * TerrainCoverage::kColumns +
                                  static_cast<std::size_t>(col)) * 4;
         share[static_cast<std::size_t>(row * TerrainCoverage::kColumns + col)] = rgba[src] / 255.0f;
+        beyond[static_cast<std::size_t>(row * TerrainCoverage::kColumns + col)] = rgba[src + 1] / 255.0f;
       }
     }
   }
-  return summarise_terrain_coverage(std::move(share), width_px, height_px);
+  return summarise_terrain_coverage(std::move(share), width_px, height_px, std::move(beyond));
 }
 
 }  // namespace svs::display

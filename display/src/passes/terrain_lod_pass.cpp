@@ -115,7 +115,7 @@ TerrainLodDrawStats TerrainLodPass::draw(const Camera& camera, const TerrainLodL
   glUniform3fv(u_view_forward, 1, glm::value_ptr(glm::vec3(camera.forward_enu())));
   if (hook) hook(program);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(gl::kDepthNearer);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);

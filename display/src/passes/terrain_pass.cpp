@@ -131,7 +131,7 @@ std::size_t TerrainPass::draw(const Camera& camera, const RenderSettings& settin
   glUniform1f(loc("u_sun_elevation_sin"), static_cast<float>(std::sin(glm::radians(s.sun_elevation_deg))));
   if (hook) hook(program);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(gl::kDepthNearer);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);

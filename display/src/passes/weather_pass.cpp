@@ -517,7 +517,7 @@ std::size_t WeatherLayers::draw_volumes(const FrameContext& frame) {
   const float w = static_cast<float>(frame.width), h = static_cast<float>(frame.height);
   std::size_t drawn = 0;
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(gl::kDepthNearer);
   glDisable(GL_CULL_FACE);
   auto common = [&](const gl::Program& p, const glm::vec3& origin_minus_eye) {
     glUseProgram(p.get());

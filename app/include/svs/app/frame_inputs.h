@@ -27,6 +27,7 @@ struct DisplayState {
   symbology::Declutter declutter = symbology::Declutter::kFull;
   display::TerrainCoverage coverage;  // the previous frame's: a gap shows one frame late
   bool outside_terrain = false;       // the aircraft has left the terrain database (no mesh around it)
+  bool below_terrain = false;         // the eye is under the terrain: a position/altitude fault, terrain removed
   bool display_degraded = false;      // DisplayHealth's caution
 };
 

@@ -105,10 +105,23 @@ class FrameLoop {
   const ScaleSummary& scene_scale() const { return scale_; }
   // Frames the aircraft spent where the terrain database could not be meshed around it.
   std::uint64_t frames_outside_terrain() const { return frames_outside_terrain_; }
+  // Frames whose eye was more than kBelowTerrainFaultM under the terrain: terrain removed.
+  std::uint64_t frames_below_terrain() const { return frames_below_terrain_; }
+
+  // The eye against the DEM's height under the aircraft. More than this below
+  // is a data fault (position or altitude wrong, or the wrong DEM): drawn, the
+  // view would be the terrain's inside out. Less is within the DEM's vertical
+  // error (SRTM: 16 m at 90 %; a runway's DEM cell can sit above its threshold):
+  // the eye is drawn kEyeAboveTerrainM over the surface instead, the symbology
+  // keeps the altitude received.
+  static constexpr double kBelowTerrainFaultM = 30.0;
+  static constexpr double kEyeAboveTerrainM = 2.0;
 
  private:
   display::FrameView view(const symbology::Overlay* overlay, bool draw_terrain, bool profile) const;
   void keep_mesh_around_eye();
+  // Sets the camera to the pose (place_eye_over_terrain) and the below-terrain state.
+  void place_eye(const display::AircraftPose& pose);
 
   Scene& scene_;
   const Config& cfg_;
@@ -125,8 +138,18 @@ class FrameLoop {
   std::optional<glm::dvec3> failed_remesh_at_;  // where the last re-mesh found no terrain
   std::size_t remeshes_ = 0;
   std::uint64_t frames_outside_terrain_ = 0;
+  std::uint64_t frames_below_terrain_ = 0;
   ScaleSummary scale_;
 };
+
+// Where the eye is drawn for a pose over a DEM (FrameLoop::kBelowTerrainFaultM):
+// below = the fault; otherwise the pose, lifted kEyeAboveTerrainM over the
+// DEM's height where it was under it. Off the DEM (or no grid): the pose as it is.
+struct EyePlacement {
+  display::AircraftPose eye;
+  bool below_terrain = false;
+};
+EyePlacement place_eye_over_terrain(const terrain::DemGrid& dem, const display::AircraftPose& pose);
 
 // The [weather] file's products (none configured: empty). Errors name the file.
 Result<sim::WeatherProducts> load_weather(const Config& cfg);

@@ -28,8 +28,11 @@ struct AircraftPose {
 
 struct CameraOptions {
   double horizontal_fov_deg = 65.0;  // about a PFD's field of view
-  double near_m = 5.0;
-  double far_m = 200000.0;
+  // Reversed-Z float depth (gl::set_depth_convention) keeps precision at any
+  // distance, so the near plane can sit close enough for the ground under the
+  // nose at 0 ft AGL, and the far one beyond the horizon from FL450 (450 km).
+  double near_m = 0.3;
+  double far_m = 600000.0;
 };
 
 class Camera {

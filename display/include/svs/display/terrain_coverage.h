@@ -8,6 +8,11 @@
 // this summary decides whether the view shows a database gap, and where, so
 // the symbology can say TERRAIN UNAVAILABLE there instead of the interpolated
 // (often sea-level) surface passing for terrain.
+//
+// Where no terrain was drawn at all -- beyond the meshed window or the
+// pyramid's resident tiles, outside every DEM -- the sea surface is drawn to
+// the true horizon (shaders/common/sea.glsl) and flagged "beyond": the view is
+// partial (TERRAIN PARTIAL where it is), since land there would not be shown.
 #pragma once
 
 #include <optional>
@@ -29,9 +34,17 @@ struct TerrainCoverage {
   double void_fraction = 0.0;     // of the whole frame
   bool gap = false;               // kGapMinCells or more cells at least kGapCellShare void
   double gap_x_px = 0.0, gap_y_px = 0.0;  // void-weighted centre of the gap cells (when gap)
+
+  // The same for the sea drawn beyond the terrain the display has.
+  std::vector<float> beyond_share;
+  double beyond_fraction = 0.0;
+  bool partial = false;           // kGapMinCells or more cells at least kGapCellShare beyond
+  double partial_x_px = 0.0, partial_y_px = 0.0;
 };
 
-// From per-cell void shares (row 0 at the top) and the frame size.
-TerrainCoverage summarise_terrain_coverage(std::vector<float> void_share, int width_px, int height_px);
+// From per-cell void and beyond shares (row 0 at the top; beyond may be
+// empty: none) and the frame size.
+TerrainCoverage summarise_terrain_coverage(std::vector<float> void_share, int width_px, int height_px,
+                                           std::vector<float> beyond_share = {});
 
 }  // namespace svs::display

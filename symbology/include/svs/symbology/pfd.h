@@ -65,6 +65,13 @@ struct PfdState {
   // The display's own state, not the aircraft's.
   bool terrain_unavailable = false;      // the view has a terrain database gap (G-buffer void flag)
   std::optional<Point> terrain_gap_px;   // where on screen the gap is (centroid), if known
+  // Part of the view lies beyond the terrain the display has (the sea drawn
+  // there, where land would not show): TERRAIN PARTIAL, where it is.
+  bool terrain_partial = false;
+  std::optional<Point> terrain_partial_px;
+  // The aircraft is under the terrain database's surface: position or altitude
+  // is wrong, the synthetic terrain is removed (SVS UNAVAILABLE, BELOW TERRAIN).
+  bool below_terrain = false;
   bool display_degraded = false;         // frame deadlines missed N times in a row: DISPLAY caution
   Declutter declutter = Declutter::kFull;
 };
