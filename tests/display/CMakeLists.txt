@@ -6,7 +6,7 @@ svs_add_test(test_display SOURCES test_frame_clock.cpp test_camera.cpp test_shad
 # Real GL through headless EGL (Mesa llvmpipe) and an X11 window (Xvfb).
 svs_add_test(test_display_gl SOURCES test_gl_shaders.cpp test_golden_kauai.cpp test_x11_window.cpp
 test_rendering_methods.cpp test_lod_renderer.cpp test_pfd_render.cpp test_fused_source.cpp
-  test_sea_and_depth.cpp
+  test_sea_and_depth.cpp test_skyline.cpp
   LIBS svs::display svs::app svs::shaders svs::terrain svs::symbology svs_openimageio PkgConfig::X11 PkgConfig::GLES LABELS "display;gl")
 target_include_directories(test_display_gl PRIVATE ${CMAKE_SOURCE_DIR}/display/src)
 
