@@ -13,13 +13,17 @@ namespace svs::app {
 
 CLI::App* add_prep_command(CLI::App& app, PrepArgs& args) {
   CLI::App* cmd = app.add_subcommand(
-      "prep", "preprocess DEM files (SRTM .hgt tiles side by side form a mosaic; GeoTIFF) into a terrain "
-              "tile pyramid (docs/formats/terrain-pyramid.md); a no-op when the output is up to date");
+      "prep", "preprocess DEM files (SRTM .hgt tiles side by side form a mosaic, DEMs apart separate regions; "
+              "GeoTIFF) into a terrain tile pyramid (docs/formats/terrain-pyramid.md); a no-op when the output is "
+              "up to date");
   cmd->add_option("inputs", args.inputs, "DEM files (.hgt, .tif)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args.output, "pyramid file to write (e.g. kauai.svsp)")->required();
   cmd->add_option("--threads", args.threads, "worker threads (default: all cores)")->check(CLI::Range(0, 256));
   cmd->add_flag("--force", args.force, "rebuild even when the output is up to date");
   cmd->add_flag("-q,--quiet", args.quiet, "no progress bar");
+  cmd->add_option("--memory-cap-mb", args.memory_cap_mb,
+                  "refuse a region whose estimated peak memory exceeds this (default: 3/4 of physical memory)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
   return cmd;
 }
 
@@ -41,6 +45,7 @@ int command_prep(const PrepArgs& args) {
   terrain::PrepOptions options;
   options.threads = args.threads;
   options.force = args.force;
+  if (args.memory_cap_mb > 0) options.memory_cap_bytes = args.memory_cap_mb << 20;
   if (!args.quiet && ::isatty(STDERR_FILENO)) options.progress = draw_bar;
   auto summary = terrain::prep_terrain(args.inputs, args.output, options);
   if (!summary) {
@@ -55,6 +60,13 @@ int command_prep(const PrepArgs& args) {
   std::printf("prep: %zu tiles in %d levels, %zu bytes from %zu input bytes, %zu voids filled, %.2f s -> %s\n",
               summary->tiles, summary->levels, summary->bytes, summary->input_bytes, summary->void_count,
               summary->seconds, args.output.c_str());
+  std::printf("prep: %zu region%s", summary->region_sources.size(), summary->region_sources.size() == 1 ? "" : "s");
+  for (std::size_t i = 0; i < summary->region_sources.size(); ++i) {
+    std::printf("%s%s", i ? ", " : " (", summary->region_sources[i].c_str());
+  }
+  std::printf("); estimated peak memory %.1f MiB (cap %.1f MiB)\n",
+              static_cast<double>(summary->estimated_peak_bytes) / (1024.0 * 1024.0),
+              static_cast<double>(options.memory_cap_bytes) / (1024.0 * 1024.0));
   return 0;
 }
 

@@ -38,22 +38,27 @@ double distance_to_box(const glm::dvec3& p, const glm::dvec3& lo, const glm::dve
 }
 
 LodTree LodTree::build(const Pyramid& pyramid, const LocalFrame& frame, const GeoidModel* geoid) {
-  return build(pyramid.info(), pyramid.index(), frame, geoid);
+  return build(pyramid.regions(), pyramid.index(), frame, geoid);
 }
 
-LodTree LodTree::build(const PyramidInfo& info, const std::vector<TileIndexEntry>& index, const LocalFrame& frame,
-                       const GeoidModel* geoid) {
+LodTree LodTree::build(const std::vector<PyramidInfo>& regions, const std::vector<TileIndexEntry>& index,
+                       const LocalFrame& frame, const GeoidModel* geoid) {
   LodTree tree;
-  tree.max_level_ = info.max_level;
-  tree.by_level_.resize(static_cast<std::size_t>(info.max_level) + 1);
-  tree.tiles_x_.resize(static_cast<std::size_t>(info.max_level) + 1);
-  for (int l = 0; l <= info.max_level; ++l) {
-    tree.tiles_x_[static_cast<std::size_t>(l)] = info.tiles_x(l);
-    tree.by_level_[static_cast<std::size_t>(l)].assign(
-        static_cast<std::size_t>(info.tiles_x(l)) * static_cast<std::size_t>(info.tiles_y(l)), -1);
+  for (const PyramidInfo& info : regions) {
+    tree.max_level_ = std::max(tree.max_level_, info.max_level);
+    RegionTable& t = tree.regions_.emplace_back();
+    t.by_level.resize(static_cast<std::size_t>(info.max_level) + 1);
+    t.tiles_x.resize(static_cast<std::size_t>(info.max_level) + 1);
+    for (int l = 0; l <= info.max_level; ++l) {
+      t.tiles_x[static_cast<std::size_t>(l)] = info.tiles_x(l);
+      t.by_level[static_cast<std::size_t>(l)].assign(
+          static_cast<std::size_t>(info.tiles_x(l)) * static_cast<std::size_t>(info.tiles_y(l)), -1);
+    }
   }
   tree.nodes_.reserve(index.size());
   for (const TileIndexEntry& e : index) {
+    if (e.key.region < 0 || static_cast<std::size_t>(e.key.region) >= regions.size()) continue;
+    const PyramidInfo& info = regions[static_cast<std::size_t>(e.key.region)];
     LodNode n;
     n.key = e.key;
     n.geometric_error_m = e.geometric_error_m;
@@ -89,16 +94,19 @@ LodTree LodTree::build(const PyramidInfo& info, const std::vector<TileIndexEntry
     n.box_max = hi + glm::dvec3(pad);
     const std::size_t slot = static_cast<std::size_t>(e.key.y) * static_cast<std::size_t>(info.tiles_x(e.key.level)) +
                              static_cast<std::size_t>(e.key.x);
-    tree.by_level_[static_cast<std::size_t>(e.key.level)][slot] = static_cast<int>(tree.nodes_.size());
+    tree.regions_[static_cast<std::size_t>(e.key.region)].by_level[static_cast<std::size_t>(e.key.level)][slot] =
+        static_cast<int>(tree.nodes_.size());
     tree.nodes_.push_back(n);
   }
   for (std::size_t i = 0; i < tree.nodes_.size(); ++i) {
     LodNode& n = tree.nodes_[i];
-    if (n.key.level == 0) tree.root_ = static_cast<int>(i);
-    if (n.key.level > 0) n.parent = tree.find({n.key.level - 1, n.key.x / 2, n.key.y / 2});
-    if (n.key.level < info.max_level) {
+    const int r = n.key.region;
+    if (n.key.level == 0) tree.roots_.push_back(static_cast<int>(i));
+    if (n.key.level > 0) n.parent = tree.find({n.key.level - 1, n.key.x / 2, n.key.y / 2, r});
+    if (n.key.level < regions[static_cast<std::size_t>(r)].max_level) {
       for (int c = 0; c < 4; ++c) {
-        n.children[static_cast<std::size_t>(c)] = tree.find({n.key.level + 1, 2 * n.key.x + (c & 1), 2 * n.key.y + (c >> 1)});
+        n.children[static_cast<std::size_t>(c)] =
+            tree.find({n.key.level + 1, 2 * n.key.x + (c & 1), 2 * n.key.y + (c >> 1), r});
       }
     }
   }
@@ -106,9 +114,11 @@ LodTree LodTree::build(const PyramidInfo& info, const std::vector<TileIndexEntry
 }
 
 int LodTree::find(const TileKey& key) const {
-  if (key.level < 0 || key.level > max_level_ || key.x < 0 || key.y < 0) return -1;
-  const auto& table = by_level_[static_cast<std::size_t>(key.level)];
-  const int tx = tiles_x_[static_cast<std::size_t>(key.level)];
+  if (key.region < 0 || static_cast<std::size_t>(key.region) >= regions_.size()) return -1;
+  const RegionTable& region = regions_[static_cast<std::size_t>(key.region)];
+  if (key.level < 0 || static_cast<std::size_t>(key.level) >= region.by_level.size() || key.x < 0 || key.y < 0) return -1;
+  const auto& table = region.by_level[static_cast<std::size_t>(key.level)];
+  const int tx = region.tiles_x[static_cast<std::size_t>(key.level)];
   if (key.x >= tx) return -1;
   const std::size_t slot = static_cast<std::size_t>(key.y) * static_cast<std::size_t>(tx) + static_cast<std::size_t>(key.x);
   return slot < table.size() ? table[slot] : -1;
@@ -118,7 +128,7 @@ LodSelection select_lod(const LodTree& tree, const LodView& view, const LodOptio
                         const Residency& resident) {
   LodSelection out;
   const auto& nodes = tree.nodes();
-  if (tree.root() < 0) return out;
+  if (tree.roots().empty()) return out;
   enum : std::uint8_t { kNone = 0, kLeaf = 1, kRefined = 2 };
   std::vector<std::uint8_t> state(nodes.size(), kNone), culled(nodes.size(), 0), limited(nodes.size(), 0),
       locked(nodes.size(), 0);
@@ -153,13 +163,16 @@ LodSelection select_lod(const LodTree& tree, const LodView& view, const LodOptio
     return any && ready;
   };
 
-  const int root = tree.root();
-  if (!resident(nodes[static_cast<std::size_t>(root)].key)) {
-    out.missing.push_back(nodes[static_cast<std::size_t>(root)].key);
-    return out;
+  // Every region's quadtree from its root; a root not yet resident is all that region asks for.
+  std::vector<int> stack;
+  for (const int root : tree.roots()) {
+    if (!resident(nodes[static_cast<std::size_t>(root)].key)) {
+      out.missing.push_back(nodes[static_cast<std::size_t>(root)].key);
+      continue;
+    }
+    evaluate(root);
+    stack.push_back(root);
   }
-  std::vector<int> stack{root};
-  evaluate(root);
   while (!stack.empty()) {
     const int n = stack.back();
     stack.pop_back();
@@ -179,7 +192,7 @@ LodSelection select_lod(const LodTree& tree, const LodView& view, const LodOptio
 
   const auto neighbour = [&](int n, int dir) {
     const TileKey& k = nodes[static_cast<std::size_t>(n)].key;
-    return tree.find({k.level, k.x + kDx[dir], k.y + kDy[dir]});
+    return tree.find({k.level, k.x + kDx[dir], k.y + kDy[dir], k.region});
   };
   const auto clear_below = [&](int n) {
     std::vector<int> todo{n};

@@ -14,12 +14,14 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <system_error>
 #include <thread>
 
 #include <zlib.h>
 
 #include "pyramid_layout.h"
+#include "svs/terrain/dem_readers.h"
 #include "svs/terrain/mosaic.h"
 #include "svs/terrain/pyramid.h"
 
@@ -212,25 +214,99 @@ int thread_count(const PrepOptions& options) {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-}  // namespace
+// The tile-building stage's bytes for a mosaic of width x height samples: the
+// mosaic (heights, void mask), the horizon map, every decoded tile and its
+// compressed copy (at compressBound, what the buffer is allocated with), one
+// encoded blob per worker. Matches build_region below.
+std::size_t build_stage_bytes(int width, int height, int threads) {
+  PyramidInfo info;
+  info.width = width;
+  info.height = height;
+  const int cells = std::max(width, height) - 1;
+  while ((kTileCells << info.max_level) < cells) ++info.max_level;
+  std::size_t tiles = 0;
+  for (int l = 0; l <= info.max_level; ++l) {
+    tiles += static_cast<std::size_t>(info.tiles_x(l)) * static_cast<std::size_t>(info.tiles_y(l));
+  }
+  const std::size_t samples = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const std::size_t raw = layout::kTileHeaderBytes + kSamples * (4 + 1 + 2 + 4 + kTileHorizonAzimuths + 1);
+  const std::size_t decoded = sizeof(TerrainTile) + kSamples * (4 + 1 + 2 + 4 + kTileHorizonAzimuths + 1);
+  return samples * (sizeof(float) + 1 + kTileHorizonAzimuths) + static_cast<std::size_t>(height) * sizeof(double) +
+         tiles * (decoded + compressBound(static_cast<uLong>(raw))) +
+         static_cast<std::size_t>(std::max(1, threads)) * raw;
+}
 
-Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output, std::uint32_t fingerprint,
-                                  const PrepOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
+// One region's tiles, built in memory and appended to the open file.
+struct RegionResult {
+  PyramidInfo info;
+  std::vector<layout::IndexEntry> index;
+  double max_geometric_error_m = 0.0;
+};
+
+// Writes header, tile blobs region by region, index, region table; renames into place.
+class PyramidWriter {
+ public:
+  explicit PyramidWriter(std::string output)
+      : output_(std::move(output)), tmp_(output_ + ".tmp-" + std::to_string(::getpid())) {}
+  ~PyramidWriter() {
+    if (f_) {
+      std::fclose(f_);
+      std::error_code ec;
+      std::filesystem::remove(tmp_, ec);
+    }
+  }
+  PyramidWriter(const PyramidWriter&) = delete;
+  PyramidWriter& operator=(const PyramidWriter&) = delete;
+
+  Status open() {
+    f_ = std::fopen(tmp_.c_str(), "wb");
+    if (!f_) return make_error(ErrorCode::kIo, "prep: cannot write " + tmp_);
+    const layout::FileHeader placeholder{};
+    if (std::fwrite(&placeholder, sizeof placeholder, 1, f_) != 1) return write_failed();
+    offset_ = sizeof placeholder;
+    return {};
+  }
+
+  // sources: what the region table names it by (its input files).
+  Result<RegionResult> append_region(const DemGrid& dem, const std::string& sources, const PrepOptions& options,
+                                     int threads);
+
+  Status finish(std::uint32_t fingerprint);
+
+  std::size_t tiles() const { return index_.size(); }
+  const std::vector<PyramidInfo>& regions() const { return regions_; }
+
+ private:
+  Error write_failed() const { return make_error(ErrorCode::kIo, "prep: write to " + tmp_ + " failed (disk full?)"); }
+
+  std::string output_, tmp_;
+  std::FILE* f_ = nullptr;
+  std::uint64_t offset_ = 0;
+  std::vector<layout::IndexEntry> index_;
+  std::vector<PyramidInfo> regions_;
+};
+
+Result<RegionResult> PyramidWriter::append_region(const DemGrid& dem, const std::string& sources,
+                                                  const PrepOptions& options, int threads) {
   if (dem.width < 2 || dem.height < 2 ||
       dem.heights_m.size() != static_cast<std::size_t>(dem.width) * static_cast<std::size_t>(dem.height)) {
     return make_error(ErrorCode::kRange, "prep: DEM " + dem.source + " is empty or inconsistent");
   }
-  const int threads = thread_count(options);
-  PyramidInfo info;
+  if (regions_.size() >= static_cast<std::size_t>(kMaxPyramidRegions)) {
+    return make_error(ErrorCode::kRange, "prep: more than " + std::to_string(kMaxPyramidRegions) +
+                                             " separate regions; prep them into several pyramids");
+  }
+  const int region = static_cast<int>(regions_.size());
+  RegionResult result;
+  PyramidInfo& info = result.info;
   info.width = dem.width;
   info.height = dem.height;
   info.lat_north_deg = dem.lat_north_deg;
   info.lat_south_deg = dem.lat_south_deg;
   info.lon_west_deg = dem.lon_west_deg;
   info.lon_east_deg = dem.lon_east_deg;
-  info.input_fingerprint = fingerprint;
   info.void_count = static_cast<std::uint32_t>(dem.void_count);
+  info.sources = sources;
   const int cells = std::max(dem.width, dem.height) - 1;
   while ((kTileCells << info.max_level) < cells) ++info.max_level;
 
@@ -247,7 +323,7 @@ Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output,
   std::vector<TileKey> keys;
   for (int l = 0; l <= info.max_level; ++l) {
     for (int y = 0; y < info.tiles_y(l); ++y) {
-      for (int x = 0; x < info.tiles_x(l); ++x) keys.push_back({l, x, y});
+      for (int x = 0; x < info.tiles_x(l); ++x) keys.push_back({l, x, y, region});
     }
   }
   std::vector<TerrainTile> tiles(keys.size());
@@ -273,78 +349,243 @@ Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output,
 
   std::vector<std::vector<std::uint8_t>> stored(tiles.size());
   std::vector<std::uint32_t> raw_sizes(tiles.size());
+  std::atomic<bool> compressed_all{true};
   parallel_for(tiles.size(), threads, "compress", options, [&](std::size_t i) {
     const std::vector<std::uint8_t> raw = encode_tile(tiles[i]);
     raw_sizes[i] = static_cast<std::uint32_t>(raw.size());
     uLongf len = compressBound(static_cast<uLong>(raw.size()));
     stored[i].resize(len);
-    ::compress2(stored[i].data(), &len, raw.data(), static_cast<uLong>(raw.size()), 6);
+    if (::compress2(stored[i].data(), &len, raw.data(), static_cast<uLong>(raw.size()), 6) != Z_OK) {
+      compressed_all = false;
+    }
     stored[i].resize(len);
   });
+  if (!compressed_all) return make_error(ErrorCode::kIo, "prep: deflate failed for " + dem.source);
 
-  // ---- write: temp file, then rename ----
-  const std::string tmp = output + ".tmp-" + std::to_string(::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) return make_error(ErrorCode::kIo, "prep: cannot write " + tmp);
-  layout::FileHeader header{};
-  bool ok = std::fwrite(&header, sizeof header, 1, f) == 1;
-  std::vector<layout::IndexEntry> index(tiles.size());
-  std::uint64_t offset = sizeof header;
-  for (std::size_t i = 0; i < tiles.size() && ok; ++i) {
-    ok = std::fwrite(stored[i].data(), 1, stored[i].size(), f) == stored[i].size();
-    layout::IndexEntry& e = index[i];
+  result.index.resize(tiles.size());
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    if (std::fwrite(stored[i].data(), 1, stored[i].size(), f_) != stored[i].size()) return write_failed();
+    layout::IndexEntry& e = result.index[i];
     e.level = static_cast<std::uint8_t>(tiles[i].key.level);
     e.flags = tiles[i].void_count > 0 ? 1 : 0;
+    e.region = static_cast<std::uint16_t>(region);
     e.x = static_cast<std::uint32_t>(tiles[i].key.x);
     e.y = static_cast<std::uint32_t>(tiles[i].key.y);
     e.stored_bytes = static_cast<std::uint32_t>(stored[i].size());
-    e.offset = offset;
+    e.offset = offset_;
     e.raw_bytes = raw_sizes[i];
     e.crc32 = crc32_of(stored[i].data(), stored[i].size());
     e.geometric_error_m = tiles[i].geometric_error_m;
     e.min_height_m = tiles[i].min_height_m;
     e.max_height_m = tiles[i].max_height_m;
-    offset += stored[i].size();
+    offset_ += stored[i].size();
   }
-  const std::uint32_t index_crc = crc32_of(index.data(), index.size() * sizeof(layout::IndexEntry));
-  ok = ok && std::fwrite(index.data(), sizeof(layout::IndexEntry), index.size(), f) == index.size() &&
-       std::fwrite(&index_crc, sizeof index_crc, 1, f) == 1;
+  index_.insert(index_.end(), result.index.begin(), result.index.end());
+  regions_.push_back(info);
+  result.max_geometric_error_m = tiles.front().geometric_error_m;
+  return result;
+}
+
+Status PyramidWriter::finish(std::uint32_t fingerprint) {
+  if (regions_.empty()) return make_error(ErrorCode::kRange, "prep: no region to write");
+  const std::uint32_t index_crc = crc32_of(index_.data(), index_.size() * sizeof(layout::IndexEntry));
+  std::vector<layout::RegionEntry> table(regions_.size());
+  std::string names;
+  for (std::size_t i = 0; i < regions_.size(); ++i) {
+    const PyramidInfo& r = regions_[i];
+    layout::RegionEntry& e = table[i];
+    e = layout::RegionEntry{};
+    e.max_level = static_cast<std::uint32_t>(r.max_level);
+    e.width = static_cast<std::uint32_t>(r.width);
+    e.height = static_cast<std::uint32_t>(r.height);
+    e.void_count = r.void_count;
+    e.lat_north_deg = r.lat_north_deg;
+    e.lat_south_deg = r.lat_south_deg;
+    e.lon_west_deg = r.lon_west_deg;
+    e.lon_east_deg = r.lon_east_deg;
+    e.tile_count = static_cast<std::uint32_t>(std::count_if(
+        index_.begin(), index_.end(), [&](const layout::IndexEntry& x) { return x.region == i; }));
+    e.name_bytes = static_cast<std::uint32_t>(r.sources.size());
+    names += r.sources;
+  }
+  const std::uint32_t table_crc =
+      crc32_of(names.data(), names.size(), crc32_of(table.data(), table.size() * sizeof(layout::RegionEntry)));
+  bool ok = std::fwrite(index_.data(), sizeof(layout::IndexEntry), index_.size(), f_) == index_.size() &&
+            std::fwrite(&index_crc, sizeof index_crc, 1, f_) == 1 &&
+            std::fwrite(table.data(), sizeof(layout::RegionEntry), table.size(), f_) == table.size() &&
+            std::fwrite(names.data(), 1, names.size(), f_) == names.size() &&
+            std::fwrite(&table_crc, sizeof table_crc, 1, f_) == 1;
+  const PyramidInfo& first = regions_.front();
+  layout::FileHeader header{};
   std::memcpy(header.magic, layout::kFileMagic, sizeof header.magic);
   header.version = kPyramidVersion;
   header.header_bytes = sizeof header;
   header.tile_samples = kTileSamples;
   header.horizon_azimuths = kTileHorizonAzimuths;
-  header.max_level = static_cast<std::uint32_t>(info.max_level);
-  header.width = static_cast<std::uint32_t>(info.width);
-  header.height = static_cast<std::uint32_t>(info.height);
-  header.tile_count = static_cast<std::uint32_t>(tiles.size());
-  header.lat_north_deg = info.lat_north_deg;
-  header.lat_south_deg = info.lat_south_deg;
-  header.lon_west_deg = info.lon_west_deg;
-  header.lon_east_deg = info.lon_east_deg;
-  header.index_offset = offset;
+  header.max_level = static_cast<std::uint32_t>(first.max_level);
+  header.width = static_cast<std::uint32_t>(first.width);
+  header.height = static_cast<std::uint32_t>(first.height);
+  header.tile_count = static_cast<std::uint32_t>(index_.size());
+  header.lat_north_deg = first.lat_north_deg;
+  header.lat_south_deg = first.lat_south_deg;
+  header.lon_west_deg = first.lon_west_deg;
+  header.lon_east_deg = first.lon_east_deg;
+  header.index_offset = offset_;
   header.input_fingerprint = fingerprint;
-  header.void_count = info.void_count;
+  header.void_count = first.void_count;
+  header.region_count = static_cast<std::uint32_t>(regions_.size());
   header.header_crc32 = crc32_of(&header, offsetof(layout::FileHeader, header_crc32));
-  ok = ok && std::fseek(f, 0, SEEK_SET) == 0 && std::fwrite(&header, sizeof header, 1, f) == 1;
-  ok = (std::fclose(f) == 0) && ok;
+  ok = ok && std::fseek(f_, 0, SEEK_SET) == 0 && std::fwrite(&header, sizeof header, 1, f_) == 1;
+  ok = (std::fclose(f_) == 0) && ok;
+  f_ = nullptr;
   std::error_code ec;
   if (!ok) {
-    std::filesystem::remove(tmp, ec);
-    return make_error(ErrorCode::kIo, "prep: write to " + tmp + " failed (disk full?)");
+    std::filesystem::remove(tmp_, ec);
+    return write_failed();
   }
-  std::filesystem::rename(tmp, output, ec);
+  std::filesystem::rename(tmp_, output_, ec);
   if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return make_error(ErrorCode::kIo, "prep: cannot move the pyramid to " + output);
+    std::filesystem::remove(tmp_, ec);
+    return make_error(ErrorCode::kIo, "prep: cannot move the pyramid to " + output_ + ": " + ec.message());
   }
-  PrepSummary summary;
-  summary.tiles = tiles.size();
-  summary.levels = info.max_level + 1;
+  return {};
+}
+
+// Where one input lies, and its lattice: enough to group inputs without holding them.
+struct InputExtent {
+  std::string path;
+  int width = 0, height = 0;
+  double lat_north_deg = 0.0, lat_south_deg = 0.0, lon_west_deg = 0.0, lon_east_deg = 0.0;
+  double lat_step_deg = 0.0, lon_step_deg = 0.0;
+};
+
+// Inputs whose boxes overlap or touch (within half a sample step) are one
+// region, transitively (union-find); anything farther apart is another region.
+std::vector<std::vector<std::size_t>> group_regions(const std::vector<InputExtent>& in) {
+  std::vector<std::size_t> parent(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) parent[i] = i;
+  const auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    for (std::size_t j = i + 1; j < in.size(); ++j) {
+      const double tol_lat = 0.5 * std::max(in[i].lat_step_deg, in[j].lat_step_deg);
+      const double tol_lon = 0.5 * std::max(in[i].lon_step_deg, in[j].lon_step_deg);
+      const bool touch = in[i].lon_west_deg <= in[j].lon_east_deg + tol_lon &&
+                         in[j].lon_west_deg <= in[i].lon_east_deg + tol_lon &&
+                         in[i].lat_south_deg <= in[j].lat_north_deg + tol_lat &&
+                         in[j].lat_south_deg <= in[i].lat_north_deg + tol_lat;
+      if (touch) parent[root(i)] = root(j);
+    }
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<int> group_of(in.size(), -1);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const std::size_t r = root(i);
+    if (group_of[r] < 0) {
+      group_of[r] = static_cast<int>(groups.size());
+      groups.emplace_back();
+    }
+    groups[static_cast<std::size_t>(group_of[r])].push_back(i);
+  }
+  return groups;
+}
+
+// A region's estimated peak bytes: the larger of mosaicking (every input grid
+// of the region held, plus the mosaic's sums, counts, output and void-fill
+// scratch: 20 bytes a sample) and building its tiles (build_stage_bytes).
+struct RegionPlan {
+  std::vector<std::size_t> inputs;
+  int width = 0, height = 0;  // of the region's mosaic
+  std::size_t peak_bytes = 0;
+  std::string names;
+};
+
+RegionPlan plan_region(const std::vector<InputExtent>& extents, const std::vector<std::size_t>& members, int threads) {
+  RegionPlan plan;
+  plan.inputs = members;
+  const InputExtent& first = extents[members.front()];
+  double north = first.lat_north_deg, south = first.lat_south_deg, west = first.lon_west_deg, east = first.lon_east_deg;
+  std::size_t input_bytes = 0;
+  for (const std::size_t i : members) {
+    const InputExtent& e = extents[i];
+    north = std::max(north, e.lat_north_deg);
+    south = std::min(south, e.lat_south_deg);
+    west = std::min(west, e.lon_west_deg);
+    east = std::max(east, e.lon_east_deg);
+    input_bytes += static_cast<std::size_t>(e.width) * static_cast<std::size_t>(e.height) * (sizeof(float) + 1);
+    plan.names += (plan.names.empty() ? "" : "+") + std::filesystem::path(e.path).filename().string();
+  }
+  plan.width = static_cast<int>(std::lround((east - west) / first.lon_step_deg)) + 1;
+  plan.height = static_cast<int>(std::lround((north - south) / first.lat_step_deg)) + 1;
+  const std::size_t samples = static_cast<std::size_t>(plan.width) * static_cast<std::size_t>(plan.height);
+  const std::size_t mosaic = members.size() > 1 ? input_bytes + samples * 20 : input_bytes;
+  plan.peak_bytes = std::max(mosaic, build_stage_bytes(plan.width, plan.height, threads));
+  return plan;
+}
+
+// Appends one region and adds it to the summary.
+Status add_region(PyramidWriter& writer, const DemGrid& dem, const std::string& sources, const PrepOptions& options,
+                  int threads, PrepSummary& summary) {
+  auto r = writer.append_region(dem, sources, options, threads);
+  if (!r) return r.error();
+  summary.levels = std::max(summary.levels, r->info.max_level + 1);
+  summary.void_count += dem.void_count;
+  summary.max_geometric_error_m = std::max(summary.max_geometric_error_m, r->max_geometric_error_m);
+  summary.region_sources.push_back(r->info.sources);
+  return {};
+}
+
+// Index, region table, header, rename; then the file's totals into the summary.
+Status finish_pyramid(PyramidWriter& writer, std::uint32_t fingerprint, const std::string& output,
+                      std::chrono::steady_clock::time_point t0, PrepSummary& summary) {
+  if (auto s = writer.finish(fingerprint); !s) return s;
+  summary.tiles = writer.tiles();
+  std::error_code ec;
   summary.bytes = static_cast<std::size_t>(std::filesystem::file_size(output, ec));
-  summary.void_count = dem.void_count;
-  summary.max_geometric_error_m = tiles.front().geometric_error_m;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {};
+}
+
+std::string gib(std::size_t bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f GiB", static_cast<double>(bytes) / (1024.0 * 1024.0 * 1024.0));
+  return buf;
+}
+
+}  // namespace
+
+std::size_t default_prep_memory_cap_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return std::size_t{8} << 30;
+  return static_cast<std::size_t>(pages) / 4 * 3 * static_cast<std::size_t>(page);
+}
+
+Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output, std::uint32_t fingerprint,
+                                  const PrepOptions& options) {
+  return build_pyramid(std::vector<const DemGrid*>{&dem}, output, fingerprint, options);
+}
+
+Result<PrepSummary> build_pyramid(const std::vector<const DemGrid*>& regions, const std::string& output,
+                                  std::uint32_t fingerprint, const PrepOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int threads = thread_count(options);
+  PrepSummary summary;
+  for (const DemGrid* dem : regions) {
+    summary.estimated_peak_bytes =
+        std::max(summary.estimated_peak_bytes, build_stage_bytes(dem->width, dem->height, threads));
+  }
+  if (summary.estimated_peak_bytes > options.memory_cap_bytes) {
+    return make_error(ErrorCode::kRange, "prep: building needs an estimated " + gib(summary.estimated_peak_bytes) +
+                                             ", over the memory cap of " + gib(options.memory_cap_bytes));
+  }
+  PyramidWriter writer(output);
+  if (auto s = writer.open(); !s) return s.error();
+  for (const DemGrid* dem : regions) {
+    if (auto s = add_region(writer, *dem, dem->source, options, threads, summary); !s) return s.error();
+  }
+  if (auto s = finish_pyramid(writer, fingerprint, output, t0, summary); !s) return s.error();
   return summary;
 }
 
@@ -364,21 +605,58 @@ Result<PrepSummary> prep_terrain(const std::vector<std::string>& inputs, const s
       PrepSummary s;
       s.up_to_date = true;
       s.tiles = existing->index().size();
-      s.levels = existing->info().max_level + 1;
+      for (const PyramidInfo& r : existing->regions()) {
+        s.levels = std::max(s.levels, r.max_level + 1);
+        s.void_count += r.void_count;
+        s.region_sources.push_back(r.sources);
+      }
       std::error_code ec;
       s.bytes = static_cast<std::size_t>(std::filesystem::file_size(output, ec));
       s.input_bytes = input_bytes;
-      s.void_count = existing->info().void_count;
       s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return s;
     }
   }
-  auto dem = read_dem_mosaic(inputs);
-  if (!dem) return dem.error();
-  auto summary = build_pyramid(*dem, output, fp, options);
-  if (!summary) return summary;
-  summary->input_bytes = input_bytes;
-  summary->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const int threads = thread_count(options);
+  // Pass 1: each input's extent (one grid in memory at a time; a single input is kept).
+  std::vector<InputExtent> extents;
+  std::optional<DemGrid> only;
+  for (const std::string& p : inputs) {
+    auto g = read_dem(p);
+    if (!g) return g.error();
+    extents.push_back({p, g->width, g->height, g->lat_north_deg, g->lat_south_deg, g->lon_west_deg, g->lon_east_deg,
+                       std::abs(g->lat_step_deg()), std::abs(g->lon_step_deg())});
+    if (inputs.size() == 1) only = std::move(*g);
+  }
+  std::vector<RegionPlan> plans;
+  PrepSummary summary;
+  for (const auto& members : group_regions(extents)) {
+    plans.push_back(plan_region(extents, members, threads));
+    summary.estimated_peak_bytes = std::max(summary.estimated_peak_bytes, plans.back().peak_bytes);
+  }
+  for (const RegionPlan& plan : plans) {
+    if (plan.peak_bytes > options.memory_cap_bytes) {
+      return make_error(ErrorCode::kRange,
+                        "prep: region " + plan.names + " (" + std::to_string(plan.width) + "x" +
+                            std::to_string(plan.height) + " samples) would need an estimated " + gib(plan.peak_bytes) +
+                            " at peak, over the memory cap of " + gib(options.memory_cap_bytes) +
+                            " (--memory-cap-mb); prep fewer adjacent tiles at a time");
+    }
+  }
+  // Pass 2: region by region, mosaic, tiles, append; only one region in memory.
+  PyramidWriter writer(output);
+  if (auto s = writer.open(); !s) return s.error();
+  for (const RegionPlan& plan : plans) {
+    Result<DemGrid> dem = only ? Result<DemGrid>(std::move(*only)) : [&] {
+      std::vector<std::string> paths;
+      for (const std::size_t i : plan.inputs) paths.push_back(extents[i].path);
+      return read_dem_mosaic(paths);
+    }();
+    if (!dem) return dem.error();
+    if (auto s = add_region(writer, *dem, plan.names, options, threads, summary); !s) return s.error();
+  }
+  summary.input_bytes = input_bytes;
+  if (auto s = finish_pyramid(writer, fp, output, t0, summary); !s) return s.error();
   return summary;
 }
 

@@ -17,7 +17,7 @@
 namespace svs::terrain {
 
 std::string TileKey::to_string() const {
-  return "L" + std::to_string(level) + "/x" + std::to_string(x) + "/y" + std::to_string(y);
+  return (region != 0 ? "R" + std::to_string(region) + "/" : std::string()) + "L" + std::to_string(level) + "/x" + std::to_string(x) + "/y" + std::to_string(y);
 }
 
 int PyramidInfo::sample_col(const TileKey& k, int i) const {
@@ -138,14 +138,14 @@ Pyramid::~Pyramid() {
   if (fd_ >= 0) ::close(fd_);
 }
 Pyramid::Pyramid(Pyramid&& o) noexcept
-    : fd_(std::exchange(o.fd_, -1)), path_(std::move(o.path_)), info_(o.info_), index_(std::move(o.index_)),
+    : fd_(std::exchange(o.fd_, -1)), path_(std::move(o.path_)), regions_(std::move(o.regions_)), index_(std::move(o.index_)),
       lookup_(std::move(o.lookup_)), level_base_(std::move(o.level_base_)) {}
 Pyramid& Pyramid::operator=(Pyramid&& o) noexcept {
   if (this != &o) {
     if (fd_ >= 0) ::close(fd_);
     fd_ = std::exchange(o.fd_, -1);
     path_ = std::move(o.path_);
-    info_ = o.info_;
+    regions_ = std::move(o.regions_);
     index_ = std::move(o.index_);
     lookup_ = std::move(o.lookup_);
     level_base_ = std::move(o.level_base_);
@@ -167,6 +167,27 @@ bool read_at(int fd, void* dst, std::size_t n, std::uint64_t offset) {
   return true;
 }
 
+// A region's grid from the header (version 1, and region 0) or a region table entry: the same field names.
+template <typename Grid>
+PyramidInfo grid_info(const Grid& g, std::uint32_t fingerprint) {
+  PyramidInfo info;
+  info.max_level = static_cast<int>(g.max_level);
+  info.width = static_cast<int>(g.width);
+  info.height = static_cast<int>(g.height);
+  info.lat_north_deg = g.lat_north_deg;
+  info.lat_south_deg = g.lat_south_deg;
+  info.lon_west_deg = g.lon_west_deg;
+  info.lon_east_deg = g.lon_east_deg;
+  info.input_fingerprint = fingerprint;
+  info.void_count = g.void_count;
+  return info;
+}
+
+bool grid_plausible(std::uint32_t max_level, std::uint32_t width, std::uint32_t height) {
+  return max_level <= 24 && width >= 2 && height >= 2 && (width - 1) / kTileCells < (1u << 25) &&
+         (height - 1) / kTileCells < (1u << 25);
+}
+
 }  // namespace
 
 Result<Pyramid> Pyramid::open(const std::string& path) {
@@ -179,48 +200,83 @@ Result<Pyramid> Pyramid::open(const std::string& path) {
   if (std::memcmp(h.magic, layout::kFileMagic, sizeof h.magic) != 0) {
     return make_error(ErrorCode::kFormat, "pyramid " + path + ": not an SVS terrain pyramid (bad magic)");
   }
-  if (h.version != kPyramidVersion) {
+  if (h.version != 1 && h.version != kPyramidVersion) {
     return make_error(ErrorCode::kUnsupported, "pyramid " + path + ": format version " + std::to_string(h.version) +
-                                                   " (this build reads " + std::to_string(kPyramidVersion) +
+                                                   " (this build reads 1 and " + std::to_string(kPyramidVersion) +
                                                    "); rerun svs prep");
   }
   if (crc32_of(&h, offsetof(layout::FileHeader, header_crc32)) != h.header_crc32) {
     return make_error(ErrorCode::kFormat, "pyramid " + path + ": header CRC32 mismatch");
   }
-  if (h.tile_samples != kTileSamples || h.horizon_azimuths != kTileHorizonAzimuths || h.max_level > 24 ||
-      h.width < 2 || h.height < 2 || h.tile_count == 0 || h.tile_count > (1u << 24)) {
+  const std::uint32_t region_count = h.version == 1 ? 1 : h.region_count;
+  if (h.tile_samples != kTileSamples || h.horizon_azimuths != kTileHorizonAzimuths ||
+      !grid_plausible(h.max_level, h.width, h.height) || h.tile_count == 0 || h.tile_count > (1u << 24) ||
+      region_count == 0 || region_count > static_cast<std::uint32_t>(kMaxPyramidRegions)) {
     return make_error(ErrorCode::kFormat, "pyramid " + path + ": header values out of range");
   }
   std::vector<layout::IndexEntry> raw(h.tile_count);
   std::uint32_t index_crc = 0;
+  const std::uint64_t index_end = h.index_offset + raw.size() * sizeof(layout::IndexEntry);
   if (!read_at(pyr.fd_, raw.data(), raw.size() * sizeof(layout::IndexEntry), h.index_offset) ||
-      !read_at(pyr.fd_, &index_crc, sizeof index_crc, h.index_offset + raw.size() * sizeof(layout::IndexEntry))) {
+      !read_at(pyr.fd_, &index_crc, sizeof index_crc, index_end)) {
     return make_error(ErrorCode::kIo, "pyramid " + path + ": index truncated");
   }
   if (crc32_of(raw.data(), raw.size() * sizeof(layout::IndexEntry)) != index_crc) {
     return make_error(ErrorCode::kFormat, "pyramid " + path + ": index CRC32 mismatch");
   }
-  PyramidInfo& info = pyr.info_;
-  info.max_level = static_cast<int>(h.max_level);
-  info.width = static_cast<int>(h.width);
-  info.height = static_cast<int>(h.height);
-  info.lat_north_deg = h.lat_north_deg;
-  info.lat_south_deg = h.lat_south_deg;
-  info.lon_west_deg = h.lon_west_deg;
-  info.lon_east_deg = h.lon_east_deg;
-  info.input_fingerprint = h.input_fingerprint;
-  info.void_count = h.void_count;
-  pyr.level_base_.resize(static_cast<std::size_t>(info.max_level) + 2, 0);
-  for (int l = 0; l <= info.max_level; ++l) {
-    pyr.level_base_[static_cast<std::size_t>(l) + 1] =
-        pyr.level_base_[static_cast<std::size_t>(l)] +
-        static_cast<std::size_t>(info.tiles_x(l)) * static_cast<std::size_t>(info.tiles_y(l));
+  if (h.version == 1) {
+    pyr.regions_.push_back(grid_info(h, h.input_fingerprint));
+  } else {
+    std::vector<layout::RegionEntry> table(region_count);
+    const std::uint64_t table_offset = index_end + sizeof index_crc;
+    if (!read_at(pyr.fd_, table.data(), table.size() * sizeof(layout::RegionEntry), table_offset)) {
+      return make_error(ErrorCode::kIo, "pyramid " + path + ": region table truncated");
+    }
+    std::size_t name_total = 0;
+    for (const layout::RegionEntry& r : table) name_total += r.name_bytes;
+    if (name_total > (1u << 20)) return make_error(ErrorCode::kFormat, "pyramid " + path + ": region names too long");
+    std::string names(name_total, '\0');
+    std::uint32_t table_crc = 0;
+    const std::uint64_t names_offset = table_offset + table.size() * sizeof(layout::RegionEntry);
+    if (!read_at(pyr.fd_, names.data(), names.size(), names_offset) ||
+        !read_at(pyr.fd_, &table_crc, sizeof table_crc, names_offset + names.size())) {
+      return make_error(ErrorCode::kIo, "pyramid " + path + ": region table truncated");
+    }
+    if (crc32_of(names.data(), names.size(), crc32_of(table.data(), table.size() * sizeof(layout::RegionEntry))) !=
+        table_crc) {
+      return make_error(ErrorCode::kFormat, "pyramid " + path + ": region table CRC32 mismatch");
+    }
+    std::size_t name_at = 0;
+    for (const layout::RegionEntry& r : table) {
+      if (!grid_plausible(r.max_level, r.width, r.height)) {
+        return make_error(ErrorCode::kFormat, "pyramid " + path + ": region " + std::to_string(pyr.regions_.size()) +
+                                                  " grid out of range");
+      }
+      PyramidInfo info = grid_info(r, h.input_fingerprint);
+      info.sources = names.substr(name_at, r.name_bytes);
+      name_at += r.name_bytes;
+      pyr.regions_.push_back(std::move(info));
+    }
   }
-  pyr.lookup_.assign(pyr.level_base_.back(), -1);
+  std::size_t slots = 0;
+  for (const PyramidInfo& info : pyr.regions_) {
+    std::vector<std::size_t>& base = pyr.level_base_.emplace_back(static_cast<std::size_t>(info.max_level) + 2, slots);
+    for (int l = 0; l <= info.max_level; ++l) {
+      base[static_cast<std::size_t>(l) + 1] =
+          base[static_cast<std::size_t>(l)] + static_cast<std::size_t>(info.tiles_x(l)) * static_cast<std::size_t>(info.tiles_y(l));
+    }
+    slots = base.back();
+  }
+  pyr.lookup_.assign(slots, -1);
   pyr.index_.reserve(raw.size());
   for (const layout::IndexEntry& e : raw) {
     TileIndexEntry t;
-    t.key = {e.level, static_cast<int>(e.x), static_cast<int>(e.y)};
+    t.key = {e.level, static_cast<int>(e.x), static_cast<int>(e.y), h.version == 1 ? 0 : static_cast<int>(e.region)};
+    if (static_cast<std::size_t>(t.key.region) >= pyr.regions_.size()) {
+      return make_error(ErrorCode::kFormat, "pyramid " + path + ": index names tile " + t.key.to_string() +
+                                                " of a region the table does not have");
+    }
+    const PyramidInfo& info = pyr.regions_[static_cast<std::size_t>(t.key.region)];
     if (t.key.level > info.max_level || t.key.x >= info.tiles_x(t.key.level) || t.key.y >= info.tiles_y(t.key.level)) {
       return make_error(ErrorCode::kFormat, "pyramid " + path + ": index names tile " + t.key.to_string() +
                                                 " outside the pyramid");
@@ -233,7 +289,7 @@ Result<Pyramid> Pyramid::open(const std::string& path) {
     t.geometric_error_m = e.geometric_error_m;
     t.min_height_m = e.min_height_m;
     t.max_height_m = e.max_height_m;
-    const std::size_t slot = pyr.level_base_[static_cast<std::size_t>(t.key.level)] +
+    const std::size_t slot = pyr.level_base_[static_cast<std::size_t>(t.key.region)][static_cast<std::size_t>(t.key.level)] +
                              static_cast<std::size_t>(t.key.y) * static_cast<std::size_t>(info.tiles_x(t.key.level)) +
                              static_cast<std::size_t>(t.key.x);
     pyr.lookup_[slot] = static_cast<int>(pyr.index_.size());
@@ -243,12 +299,14 @@ Result<Pyramid> Pyramid::open(const std::string& path) {
 }
 
 const TileIndexEntry* Pyramid::find(const TileKey& key) const {
-  if (key.level < 0 || key.level > info_.max_level || key.x < 0 || key.y < 0 || key.x >= info_.tiles_x(key.level) ||
-      key.y >= info_.tiles_y(key.level)) {
+  if (key.region < 0 || static_cast<std::size_t>(key.region) >= regions_.size()) return nullptr;
+  const PyramidInfo& info = regions_[static_cast<std::size_t>(key.region)];
+  if (key.level < 0 || key.level > info.max_level || key.x < 0 || key.y < 0 || key.x >= info.tiles_x(key.level) ||
+      key.y >= info.tiles_y(key.level)) {
     return nullptr;
   }
-  const std::size_t slot = level_base_[static_cast<std::size_t>(key.level)] +
-                           static_cast<std::size_t>(key.y) * static_cast<std::size_t>(info_.tiles_x(key.level)) +
+  const std::size_t slot = level_base_[static_cast<std::size_t>(key.region)][static_cast<std::size_t>(key.level)] +
+                           static_cast<std::size_t>(key.y) * static_cast<std::size_t>(info.tiles_x(key.level)) +
                            static_cast<std::size_t>(key.x);
   const int i = lookup_[slot];
   return i < 0 ? nullptr : &index_[static_cast<std::size_t>(i)];
@@ -275,6 +333,7 @@ Result<TerrainTile> Pyramid::read_tile(const TileIndexEntry& entry) const {
   }
   auto tile = decode_tile(raw.data(), raw.size());
   if (!tile) return make_error(tile.error().code, name + ": " + tile.error().message);
+  tile->key.region = entry.key.region;  // the blob names level, x, y; the region is the index's
   if (!(tile->key == entry.key)) return make_error(ErrorCode::kFormat, name + ": blob holds " + tile->key.to_string());
   return tile;
 }

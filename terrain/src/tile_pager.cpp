@@ -96,6 +96,11 @@ TilePagerStats TilePager::stats() const {
   return s;
 }
 
+std::size_t TilePager::failed_tiles() const {
+  std::lock_guard lock(state_->mutex);
+  return state_->failed.size();
+}
+
 std::vector<TileFailure> TilePager::take_failures() {
   std::lock_guard lock(state_->mutex);
   return std::exchange(state_->new_failures, {});
@@ -126,7 +131,7 @@ void TilePager::run() {
       ++s.stats.failures;
       continue;
     }
-    auto mesh = std::make_shared<const ChunkMesh>(build_chunk_mesh(*tile, pyramid_->info(), frame_, options_.geoid));
+    auto mesh = std::make_shared<const ChunkMesh>(build_chunk_mesh(*tile, pyramid_->region(key.region), frame_, options_.geoid));
     const std::size_t bytes = mesh->bytes();
     std::lock_guard lock(s.mutex);
     ++s.stats.loads;

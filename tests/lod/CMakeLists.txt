@@ -1,6 +1,6 @@
 # Terrain LOD (issue 3): pyramid format, selector, geomorph, pager — no GL.
 svs_add_test(test_lod
-  SOURCES test_pyramid.cpp test_lod_selector.cpp test_tile_pager.cpp
+  SOURCES test_pyramid.cpp test_lod_selector.cpp test_tile_pager.cpp test_regions.cpp
   LIBS svs::terrain
   LABELS "terrain;lod")
 target_include_directories(test_lod PRIVATE ${CMAKE_SOURCE_DIR}/tests/terrain)

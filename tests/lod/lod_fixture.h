@@ -3,8 +3,13 @@
 // into a scratch directory in well under a second.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <gtest/gtest.h>
 
@@ -66,6 +71,41 @@ inline std::unique_ptr<SmallPyramid> make_small_pyramid() {
   out->frame = std::make_unique<terrain::LocalFrame>(terrain::Geodetic{22.1, -159.55, 0.0});
   out->tree = terrain::LodTree::build(*out->pyramid, *out->frame, nullptr);
   return out;
+}
+
+// A camera the way display::Camera makes one (pure maths, kept here so the
+// terrain tests need no display library): eye, heading, pitch; 1024x768, 65 deg.
+struct TestView {
+  terrain::LodView view;
+  glm::dvec3 forward;
+};
+
+inline TestView make_view(const terrain::LocalFrame& frame, double lat, double lon, double alt_m, double heading_deg,
+                          double pitch_deg, int width = 1024, int height = 768, double hfov_deg = 65.0) {
+  TestView t;
+  t.view.eye_enu = frame.to_enu({lat, lon, alt_m});
+  t.view.pixels_per_radian = width / (2.0 * std::tan(glm::radians(hfov_deg) / 2.0));
+  const double h = glm::radians(heading_deg), p = glm::radians(pitch_deg);
+  const glm::dvec3 fwd(std::sin(h) * std::cos(p), std::cos(h) * std::cos(p), std::sin(p));
+  const glm::dvec3 right = glm::normalize(glm::cross(fwd, glm::dvec3(0, 0, 1)));
+  const glm::dvec3 up = glm::cross(right, fwd);
+  glm::dmat4 rot(1.0);
+  for (int c = 0; c < 3; ++c) {
+    rot[c][0] = right[c];
+    rot[c][1] = up[c];
+    rot[c][2] = -fwd[c];
+  }
+  const double aspect = static_cast<double>(width) / height;
+  const double vfov = 2.0 * std::atan(std::tan(glm::radians(hfov_deg) / 2.0) / aspect);
+  t.view.view_projection = glm::perspective(vfov, aspect, 5.0, 200000.0) * rot;
+  t.forward = fwd;
+  return t;
+}
+
+// The same, pitched 5° down.
+inline terrain::LodView view_at(const terrain::LocalFrame& frame, double lat, double lon, double alt_m,
+                                double heading_deg) {
+  return make_view(frame, lat, lon, alt_m, heading_deg, -5.0).view;
 }
 
 }  // namespace svs::test

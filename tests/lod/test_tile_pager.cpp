@@ -14,23 +14,7 @@
 namespace svs::terrain {
 namespace {
 
-LodView view_at(const LocalFrame& frame, double lat, double lon, double alt_m, double heading_deg) {
-  LodView v;
-  v.eye_enu = frame.to_enu({lat, lon, alt_m});
-  v.pixels_per_radian = 1024.0 / (2.0 * std::tan(glm::radians(65.0) / 2.0));
-  const double h = glm::radians(heading_deg), p = glm::radians(-5.0);
-  const glm::dvec3 fwd(std::sin(h) * std::cos(p), std::cos(h) * std::cos(p), std::sin(p));
-  const glm::dvec3 right = glm::normalize(glm::cross(fwd, glm::dvec3(0, 0, 1)));
-  const glm::dvec3 up = glm::cross(right, fwd);
-  glm::dmat4 rot(1.0);
-  for (int c = 0; c < 3; ++c) {
-    rot[c][0] = right[c];
-    rot[c][1] = up[c];
-    rot[c][2] = -fwd[c];
-  }
-  v.view_projection = glm::perspective(2.0 * std::atan(std::tan(glm::radians(32.5)) * 0.75), 4.0 / 3.0, 5.0, 2e5) * rot;
-  return v;
-}
+using test::view_at;
 
 // A scripted flight across the window: a descending circle around the massif.
 LodView flight(const LocalFrame& frame, int frame_index, int frames) {
@@ -100,6 +84,9 @@ TEST(TilePager, CorruptTileIsReportedAndItsParentDrawn) {
   }
   const auto failures = pager.take_failures();
   ASSERT_FALSE(failures.empty());
+  // The count stays readable after take_failures(): a frame loop annunciates from it.
+  EXPECT_EQ(pager.failed_tiles(), failures.size());
+  EXPECT_EQ(pager.stats().failures, failures.size());
   for (const TileFailure& fl : failures) {
     EXPECT_EQ(fl.key.level, 2);
     EXPECT_NE(fl.message.find("CRC32"), std::string::npos) << fl.message;

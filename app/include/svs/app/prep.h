@@ -2,6 +2,7 @@
 // progress bar on a terminal and a one-line summary.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct PrepArgs {
   int threads = 0;
   bool force = false;
   bool quiet = false;
+  std::size_t memory_cap_mb = 0;  // 0: terrain::default_prep_memory_cap_bytes()
 };
 
 // Registers the subcommand on app; returns it (check ->parsed()).

@@ -33,22 +33,32 @@ struct LodNode {
   std::array<int, 4> children{-1, -1, -1, -1};  // NW, NE, SW, SE; -1 where outside the data
 };
 
-// The tile index as a quadtree in one scene frame.
+// The tile index as quadtrees in one scene frame: one per pyramid region,
+// each with its own root (select_lod walks them all).
 class LodTree {
  public:
   static LodTree build(const Pyramid& pyramid, const LocalFrame& frame, const GeoidModel* geoid);
+  // regions[k.region] describes every index entry's grid.
+  static LodTree build(const std::vector<PyramidInfo>& regions, const std::vector<TileIndexEntry>& index,
+                       const LocalFrame& frame, const GeoidModel* geoid);
   static LodTree build(const PyramidInfo& info, const std::vector<TileIndexEntry>& index, const LocalFrame& frame,
-                       const GeoidModel* geoid);
+                       const GeoidModel* geoid) {
+    return build(std::vector<PyramidInfo>{info}, index, frame, geoid);
+  }
   const std::vector<LodNode>& nodes() const { return nodes_; }
   int find(const TileKey& key) const;  // node index or -1
-  int root() const { return root_; }
-  int max_level() const { return max_level_; }
+  int root() const { return roots_.empty() ? -1 : roots_.front(); }  // region 0's
+  const std::vector<int>& roots() const { return roots_; }           // every region's that has one
+  int max_level() const { return max_level_; }                       // over all regions
 
  private:
+  struct RegionTable {
+    std::vector<std::vector<int>> by_level;  // dense tables per level
+    std::vector<int> tiles_x;
+  };
   std::vector<LodNode> nodes_;
-  std::vector<std::vector<int>> by_level_;  // dense tables per level
-  std::vector<int> tiles_x_;
-  int root_ = -1;
+  std::vector<RegionTable> regions_;
+  std::vector<int> roots_;
   int max_level_ = 0;
 };
 

@@ -1,6 +1,12 @@
 // svs/terrain/prep.h — the terrain preprocessor behind `svs prep`: DEM files
 // in, one tile pyramid file out (pyramid.h, docs/formats/terrain-pyramid.md).
 //
+// Inputs that touch (SRTM neighbours) form one mosaic; inputs far apart
+// (Kauai and Fuji) become separate regions of the same file, built one after
+// the other, so memory follows the largest region, never the bounding box of
+// all inputs. Before allocating, each region's peak bytes are estimated and
+// checked against PrepOptions::memory_cap_bytes.
+//
 // Multi-threaded (tiles in parallel); the output is written to a temporary
 // file and renamed, so an interrupted run never leaves a valid-looking
 // pyramid. The header carries a fingerprint of the inputs (names, sizes,
@@ -18,10 +24,15 @@
 
 namespace svs::terrain {
 
+// Three quarters of physical memory (sysconf), 8 GiB when that is unknown.
+std::size_t default_prep_memory_cap_bytes();
+
 struct PrepOptions {
   int threads = 0;       // 0: hardware concurrency
   bool force = false;    // rebuild even when up to date
   double horizon_max_distance_m = 30000.0;
+  // A region whose estimated peak exceeds this is refused (Error kRange naming it) before anything is allocated.
+  std::size_t memory_cap_bytes = default_prep_memory_cap_bytes();
   // Called from the calling thread only, a few times a second and at the end.
   std::function<void(const char* stage, std::size_t done, std::size_t total)> progress;
 };
@@ -34,7 +45,9 @@ struct PrepSummary {
   std::size_t input_bytes = 0;
   std::size_t void_count = 0;
   double seconds = 0.0;
-  double max_geometric_error_m = 0.0;  // of the root tile
+  double max_geometric_error_m = 0.0;  // of the roots (largest over regions)
+  std::size_t estimated_peak_bytes = 0;  // largest region's estimate (0 when up to date: nothing was built)
+  std::vector<std::string> region_sources;  // per region, its input file names "+"-separated
 };
 
 // Reads the inputs (read_dem_mosaic) and builds the pyramid.
@@ -45,5 +58,8 @@ Result<PrepSummary> prep_terrain(const std::vector<std::string>& inputs, const s
 // goes into the header as is.
 Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output, std::uint32_t fingerprint,
                                   const PrepOptions& options);
+// The same with one region per grid, in order (region k is regions[k]).
+Result<PrepSummary> build_pyramid(const std::vector<const DemGrid*>& regions, const std::string& output,
+                                  std::uint32_t fingerprint, const PrepOptions& options);
 
 }  // namespace svs::terrain

@@ -1,7 +1,9 @@
 // svs/terrain/pyramid.h — the preprocessed terrain tile pyramid on disk
 // (docs/formats/terrain-pyramid.md) and its reader.
 //
-// A quadtree of tiles over one DEM mosaic. Every tile holds 33x33 samples
+// One quadtree of tiles per region: a region is one DEM mosaic (inputs that
+// touch); DEMs far apart (Kauai and Fuji) are separate regions of one file, so
+// nothing is ever sized by the bounding box of all inputs. Every tile holds 33x33 samples
 // (32x32 cells) of the mosaic at its level's stride (2^(max_level-level)
 // source samples), its geometric error (largest vertical deviation of its
 // triangulated surface from the full-resolution samples it covers, made
@@ -25,31 +27,38 @@ namespace svs::terrain {
 inline constexpr int kTileCells = 32;                 // cells per tile side
 inline constexpr int kTileSamples = kTileCells + 1;   // samples per tile side
 inline constexpr int kTileHorizonAzimuths = 8;            // N, NE, E, SE, S, SW, W, NW
-inline constexpr std::uint32_t kPyramidVersion = 1;
+inline constexpr std::uint32_t kPyramidVersion = 2;  // 2: regions (1 is still read)
+
+inline constexpr int kMaxPyramidRegions = 255;
 
 struct TileKey {
   int level = 0;
   int x = 0;  // column of tiles, west -> east
   int y = 0;  // row of tiles, north -> south
+  int region = 0;  // which region's quadtree (0 in a single-mosaic pyramid)
   friend bool operator==(const TileKey&, const TileKey&) = default;
+  // level 6 bits, region 8, x and y 25 each (level <= 24 and tiles < 2^25 per side, checked on open).
   std::uint64_t packed() const {
-    return (static_cast<std::uint64_t>(level) << 56) | (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 28) |
-           static_cast<std::uint64_t>(static_cast<std::uint32_t>(y));
+    return (static_cast<std::uint64_t>(level) << 58) | (static_cast<std::uint64_t>(region & 0xff) << 50) |
+           (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x) & 0x1ffffffu) << 25) |
+           static_cast<std::uint64_t>(static_cast<std::uint32_t>(y) & 0x1ffffffu);
   }
-  std::string to_string() const;  // "L3/x5/y2"
+  std::string to_string() const;  // "L3/x5/y2", "R1/L3/x5/y2" outside region 0
 };
 
 struct TileKeyHash {
   std::size_t operator()(const TileKey& k) const noexcept { return std::hash<std::uint64_t>{}(k.packed()); }
 };
 
-// What the header says about the whole pyramid.
+// One region's grid: what the header says of region 0, the region table of
+// every region.
 struct PyramidInfo {
   int max_level = 0;          // level of the full-resolution tiles (stride 1)
   int width = 0, height = 0;  // mosaic samples
   double lat_north_deg = 0.0, lat_south_deg = 0.0, lon_west_deg = 0.0, lon_east_deg = 0.0;
   std::uint32_t input_fingerprint = 0;
   std::uint32_t void_count = 0;
+  std::string sources;  // the region's input files, "+"-separated (empty in version 1 files)
 
   int stride(int level) const { return 1 << (max_level - level); }
   // Mosaic sample column/row of tile sample i/j (clamped onto the mosaic edge:
@@ -102,7 +111,11 @@ class Pyramid {
   Pyramid(Pyramid&&) noexcept;
   Pyramid& operator=(Pyramid&&) noexcept;
 
-  const PyramidInfo& info() const { return info_; }
+  // Region 0 (the whole pyramid when it holds one mosaic).
+  const PyramidInfo& info() const { return regions_.front(); }
+  // Every region; TileKey::region indexes it. Never empty.
+  const std::vector<PyramidInfo>& regions() const { return regions_; }
+  const PyramidInfo& region(int r) const { return regions_[static_cast<std::size_t>(r)]; }
   const std::vector<TileIndexEntry>& index() const { return index_; }
   const TileIndexEntry* find(const TileKey& key) const;
   const std::string& path() const { return path_; }
@@ -115,10 +128,10 @@ class Pyramid {
   Pyramid() = default;
   int fd_ = -1;
   std::string path_;
-  PyramidInfo info_;
+  std::vector<PyramidInfo> regions_;
   std::vector<TileIndexEntry> index_;
-  std::vector<int> lookup_;  // dense per-level table -> index_ position, -1 absent
-  std::vector<std::size_t> level_base_;
+  std::vector<int> lookup_;  // dense per-region, per-level table -> index_ position, -1 absent
+  std::vector<std::vector<std::size_t>> level_base_;  // per region: its levels' first slot in lookup_
 };
 
 }  // namespace svs::terrain

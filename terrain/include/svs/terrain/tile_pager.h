@@ -65,6 +65,12 @@ class TilePager {
   TilePagerStats stats() const;
   // Failures since the last call (each tile once).
   std::vector<TileFailure> take_failures();
+  // Tiles that failed to load since the pager was made (corrupt, CRC, unreadable),
+  // each counted once: they are never retried nor drawn. Unlike take_failures()
+  // this does not consume anything, so a frame loop can read it every frame and
+  // annunciate missing terrain while it is non-zero (a corrupt pyramid gives
+  // every tile the view asks for). Same number as stats().failures.
+  std::size_t failed_tiles() const;
   std::size_t budget_bytes() const { return options_.cache_budget_bytes; }
 
  private:
