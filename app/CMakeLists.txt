@@ -10,6 +10,7 @@ add_library(svs_app STATIC
   src/gallery_layers.cpp
   src/gallery_weather.cpp
   src/scene.cpp
+  src/terrain_pose.cpp
   src/session.cpp
   src/frame_inputs.cpp
   src/frame_loop.cpp

@@ -33,19 +33,34 @@ namespace svs::app {
 namespace {
 
 // One complete frame for tools: a chunked-LOD terrain pages in asynchronously,
-// so render until nothing the view wants is missing.
+// so render until nothing the view wants is missing. tile_failures counts
+// every round's (the pager reports each failed tile once).
 Result<display::RenderStats> render_complete(display::Renderer& renderer, const display::FrameView& view) {
   auto stats = renderer.render(view);
+  std::size_t failures = stats ? stats->tile_failures : 0;
   for (int round = 0; stats && stats->chunks_missing > 0 && round < 32; ++round) {
     renderer.wait_for_paging();
     stats = renderer.render(view);
+    if (stats) failures += stats->tile_failures;
   }
+  if (stats) stats->tile_failures = failures;
   return stats;
 }
 
 int fail(const Error& e) {
   std::fprintf(stderr, "svs: error: %s\n", e.message.c_str());
   return 1;
+}
+
+// A tool's frame drawn without terrain tiles that failed to load (corrupt,
+// CRC, unreadable) is no picture of the terrain: a one-line error, exit 1.
+// The image is still written, to show what was missing.
+int fail_on_tile_failures(const app::Config& cfg, const display::RenderStats& stats, const std::string& image) {
+  if (stats.tile_failures == 0) return 0;
+  return fail(make_error(ErrorCode::kFormat, std::to_string(stats.tile_failures) + " terrain tile" +
+                                                 (stats.tile_failures == 1 ? "" : "s") + " of pyramid " +
+                                                 cfg.terrain.pyramid + " failed to load (corrupt or unreadable; "
+                                                 "rerun svs prep --force); " + image + " is drawn without them"));
 }
 
 // The display view with the configured layers: what render and gallery share.
@@ -75,8 +90,10 @@ Result<display::RenderStats> capture(display::Renderer& renderer, display::Frame
     display_state.coverage = *coverage;
     add_display_state(state, display_state);
     overlay = pfd_overlay(camera, state, *font);
+    const std::size_t failures = stats->tile_failures;
     stats = renderer.render(view);
     if (!stats) return stats.error();
+    stats->tile_failures += failures;
     renderer.finish();
   }
   auto image = renderer.read_frame();
@@ -110,6 +127,7 @@ int command_render(const app::Config& cfg) {
   view.scene_scale = cfg.degrade.scale_max;  // no policy runs here: the fixed scale, as in svs replay
   auto stats = capture(*tool.session.renderer, view, &tool.font, cfg.symbology.declutter, cfg.render_output);
   if (!stats) return fail(stats.error());
+  if (const int rc = fail_on_tile_failures(cfg, *stats, cfg.render_output); rc != 0) return rc;
   std::printf("svs render: %s (%lldx%lld, %zu triangles, stride %d, DEM %s)\n", cfg.render_output.c_str(),
               static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
               stats->triangles, tool.scene.mesh.stride, tool.scene.dem.source.c_str());
@@ -132,6 +150,7 @@ int command_gallery(const app::Config& cfg, const std::string& out_dir) {
     const display::Camera camera = make_camera(tool.scene, entry_cfg);
     auto stats = capture(*tool.session.renderer, tool_view(camera, entry.settings), nullptr, cfg.symbology.declutter, path);
     if (!stats) return fail(stats.error());
+    if (const int rc = fail_on_tile_failures(cfg, *stats, path); rc != 0) return rc;
     std::printf("svs gallery: %-40s %s\n", path.c_str(), entry.description.c_str());
   }
   // The geo-spatial layer entries bring their own layers (and the valley terrain).
@@ -151,6 +170,7 @@ int command_gallery(const app::Config& cfg, const std::string& out_dir) {
     auto stats = capture(*tool.session.renderer, tool_view(camera, entry.settings, *weather), nullptr,
                          cfg.symbology.declutter, path);
     if (!stats) return fail(stats.error());
+    if (const int rc = fail_on_tile_failures(cfg, *stats, path); rc != 0) return rc;
     std::printf("svs gallery: %-40s %s\n", path.c_str(), entry.description.c_str());
   }
   return 0;

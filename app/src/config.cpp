@@ -841,6 +841,7 @@ Status load_config_text(const std::string& text, const std::string& name, Config
         return make_error(ErrorCode::kConfig, name + ": " + section + "." + key + ": expected " +
                                                   field->expected + (why.empty() ? "" : ", " + why));
       }
+      next.given_keys.push_back(section + "." + key);
     }
   }
   // A restore threshold at or over the shed one would shed and restore in turn.
@@ -850,6 +851,10 @@ Status load_config_text(const std::string& text, const std::string& name, Config
   }
   cfg = next;
   return {};
+}
+
+bool Config::given(const std::string& section_key) const {
+  return std::find(given_keys.begin(), given_keys.end(), section_key) != given_keys.end();
 }
 
 Status load_config_file(const std::string& path, Config& cfg) {
@@ -868,6 +873,7 @@ Status set_config_value(Config& cfg, const std::string& name, const std::string&
         const std::string shown = f.flag.empty() ? f.section + "." + f.key : "--" + f.flag;
         return make_error(ErrorCode::kConfig, shown + ": expected " + f.expected + ", " + why);
       }
+      cfg.given_keys.push_back(f.section + "." + f.key);
       return {};
     }
   }

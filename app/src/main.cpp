@@ -22,6 +22,7 @@
 #include "svs/app/scenario_commands.h"
 #include "svs/app/prep.h"
 #include "svs/app/config.h"
+#include "svs/app/terrain_pose.h"
 
 namespace {
 
@@ -67,6 +68,11 @@ bool build_config(const CommonOptions& o, svs::app::Config& cfg, CLI::App* cmd) 
   if (o.window) cfg.run.window = true;
   if (o.hold) cfg.run.scripted_flight = false;
   spdlog::set_level(o.verbose ? spdlog::level::debug : spdlog::level::warn);
+  // Terrain given but no camera position: look at the terrain, not at the default pose's Alps.
+  if (svs::Status s = svs::app::choose_pose_on_terrain(cfg); !s) {
+    std::fprintf(stderr, "svs: error: %s\n", s.error().message.c_str());
+    return false;
+  }
   return true;
 }
 

@@ -24,3 +24,11 @@ set_tests_properties(Svs.RunStoppedBySigtermWritesItsTiming Svs.ReplayStoppedByS
 add_test(NAME Svs.PortsAreExclusiveAndWritesFailLoudly
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs_fail_loudly.sh $<TARGET_FILE:svs> ${CMAKE_CURRENT_BINARY_DIR}/outputs)
 set_tests_properties(Svs.PortsAreExclusiveAndWritesFailLoudly PROPERTIES LABELS cli TIMEOUT 120)
+
+# The svs program on real terrain: a DEM alone chooses a pose on it; a corrupt
+# pyramid fails render and gallery with a count (issue 15).
+svs_add_test(test_terrain_commands SOURCES test_terrain_commands.cpp
+  LIBS svs::app svs::display svs::terrain LABELS "app;cli;gl")
+target_compile_definitions(test_terrain_commands PRIVATE SVS_PROGRAM="$<TARGET_FILE:svs>")
+target_include_directories(test_terrain_commands PRIVATE ${CMAKE_SOURCE_DIR}/tests/terrain)
+add_dependencies(test_terrain_commands svs)

@@ -96,6 +96,10 @@ struct Config {
   display::DegradeSettings degrade;  // [degrade]: the frame-budget degrade policy (svs run, svs bench)
   std::string render_output = "svs-render.png";  // `svs render` output image
   std::string source_path;  // the --config file it was loaded from ("" = none); not a key
+  // "section.key" of every field a config file or flag set, in order; not a key.
+  // Lets defaults that depend on the data (terrain_pose.h) tell given from default.
+  std::vector<std::string> given_keys;
+  bool given(const std::string& section_key) const;
 };
 
 // One option: where it lives in TOML and on the command line, and how to parse it.
