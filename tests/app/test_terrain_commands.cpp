@@ -144,6 +144,45 @@ TEST(SvsProgram, RenderGivenOnlyADemLooksAtIt) {
   expect_terrain_picture(png, false);  // the PFD symbology sits at the centre
 }
 
+// Kauai and Fuji prepped into one pyramid of two regions: svs render draws
+// either, by pose; with no pose it looks at the higher summit (Fuji).
+TEST(SvsProgram, RenderDrawsEachRegionOfATwoRegionPyramid) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  SVS_REQUIRE_SHARED_FILE("dem/mt_fuji_90m.tif");
+  test::TempDir dir;
+  const std::string pyramid = dir.file("kauai_fuji.svsp");
+  const SvsRun prep = run_svs("prep -q '" + test::shared_file("dem/N22W160.hgt") + "' '" +
+                              test::shared_file("dem/mt_fuji_90m.tif") + "' -o '" + pyramid + "' --threads 2");
+  ASSERT_EQ(prep.rc, 0) << prep.output;
+  EXPECT_NE(prep.output.find("prep: 2 regions (N22W160.hgt, mt_fuji_90m.tif); estimated peak memory "),
+            std::string::npos)
+      << prep.output;
+  // The pose chosen without --lat/--lon is over Fuji's region (35–36°N, 138–139°E).
+  const SvsRun config = run_svs("config --pyramid '" + pyramid + "'");
+  ASSERT_EQ(config.rc, 0) << config.output;
+  const std::size_t lat_at = config.output.find("\nlat_deg = "), lon_at = config.output.find("\nlon_deg = ");
+  ASSERT_TRUE(lat_at != std::string::npos && lon_at != std::string::npos) << config.output;
+  const double lat = std::atof(config.output.c_str() + lat_at + 11), lon = std::atof(config.output.c_str() + lon_at + 11);
+  EXPECT_TRUE(lat > 35.0 && lat < 36.0 && lon > 138.0 && lon < 139.0) << lat << ", " << lon;
+  const std::string fuji = dir.file("fuji.png"), kauai = dir.file("kauai.png");
+  const SvsRun r1 = run_svs("render --pyramid '" + pyramid + "' --size 320x240 -o '" + fuji + "'");
+  ASSERT_EQ(r1.rc, 0) << r1.output;
+  expect_terrain_picture(fuji, false);
+  const SvsRun r2 = run_svs("render --pyramid '" + pyramid +
+                            "' --lat 22.15 --lon -159.50 --alt-ft 7150 --heading 180 --pitch -3.4 --size 320x240 -o '" +
+                            kauai + "'");
+  ASSERT_EQ(r2.rc, 0) << r2.output;
+  expect_terrain_picture(kauai, false);
+  // Two different places, not the same picture twice.
+  auto a = display::read_image_rgba(fuji), b = display::read_image_rgba(kauai);
+  ASSERT_TRUE(a.ok() && b.ok());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i + 3 < a->rgba.size() && i + 3 < b->rgba.size(); i += 4) {
+    differ += distance({a->rgba[i], a->rgba[i + 1], a->rgba[i + 2]}, {b->rgba[i], b->rgba[i + 1], b->rgba[i + 2]}) > 30 ? 1 : 0;
+  }
+  EXPECT_GT(differ, a->rgba.size() / 4 / 4);
+}
+
 // Flips two bytes inside every tile blob: every CRC fails, header and index stay valid.
 void corrupt_every_tile(const std::string& path) {
   auto pyramid = terrain::Pyramid::open(path);

@@ -166,6 +166,29 @@ TEST(PrepRegions, RegionOverTheMemoryCapIsRefusedBeforeAllocating) {
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
+// Inputs that touch stay one mosaic, one region: the Kauai tile and the same
+// samples again as the tile north of it (N23W160, a copy in the scratch folder).
+TEST(PrepRegions, TouchingTilesStayOneRegion) {
+  SVS_REQUIRE_SHARED_FILE(kKauai);
+  test::TempDir dir;
+  const std::string north = dir.file("N23W160.hgt");
+  std::filesystem::copy_file(test::shared_file(kKauai), north);
+  PrepOptions options;
+  options.threads = 2;
+  const std::string path = dir.file("two_tiles.svsp");
+  auto summary = prep_terrain({test::shared_file(kKauai), north}, path, options);
+  ASSERT_TRUE(summary.ok()) << summary.error().message;
+  ASSERT_EQ(summary->region_sources.size(), 1u);
+  EXPECT_EQ(summary->region_sources[0], "N22W160.hgt+N23W160.hgt");
+  auto pyramid = Pyramid::open(path);
+  ASSERT_TRUE(pyramid.ok()) << pyramid.error().message;
+  ASSERT_EQ(pyramid->regions().size(), 1u);
+  EXPECT_EQ(pyramid->info().width, 1201);
+  EXPECT_EQ(pyramid->info().height, 2401);  // the shared row kept once
+  EXPECT_NEAR(pyramid->info().lat_north_deg, 24.0, 1e-6);
+  EXPECT_NEAR(pyramid->info().lat_south_deg, 22.0, 1e-6);
+}
+
 // A single-region version 2 file with its header turned into version 1's (the
 // region table behind the index is then ignored) opens as the same pyramid.
 TEST(PrepRegions, VersionOneFilesStillOpen) {
