@@ -58,7 +58,8 @@ display::AircraftPose pose_looking_at(const TerrainSummit& summit) {
   // First towards the middle of the data, then turning away from it in 45° steps.
   const glm::dvec3 middle = at_summit.to_enu({0.5 * (summit.lat_north_deg + summit.lat_south_deg),
                                               0.5 * (summit.lon_west_deg + summit.lon_east_deg), summit.height_m});
-  const double towards_middle_deg = std::hypot(middle.x, middle.y) > 1.0 ? std::atan2(middle.x, middle.y) * kDegPerRad : 0.0;
+  const double towards_middle_deg =
+      std::hypot(middle.x, middle.y) > 1.0 ? std::atan2(middle.x, middle.y) * kDegPerRad : 0.0;
   constexpr std::array<double, 8> kTurns = {0.0, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0};
   const double height_m = summit.height_m + kPoseHeightAboveM;
   terrain::Geodetic eye{};

@@ -116,7 +116,9 @@ LodTree LodTree::build(const std::vector<PyramidInfo>& regions, const std::vecto
 int LodTree::find(const TileKey& key) const {
   if (key.region < 0 || static_cast<std::size_t>(key.region) >= regions_.size()) return -1;
   const RegionTable& region = regions_[static_cast<std::size_t>(key.region)];
-  if (key.level < 0 || static_cast<std::size_t>(key.level) >= region.by_level.size() || key.x < 0 || key.y < 0) return -1;
+  if (key.level < 0 || static_cast<std::size_t>(key.level) >= region.by_level.size() || key.x < 0 || key.y < 0) {
+    return -1;
+  }
   const auto& table = region.by_level[static_cast<std::size_t>(key.level)];
   const int tx = region.tiles_x[static_cast<std::size_t>(key.level)];
   if (key.x >= tx) return -1;

@@ -17,7 +17,8 @@
 namespace svs::terrain {
 
 std::string TileKey::to_string() const {
-  return (region != 0 ? "R" + std::to_string(region) + "/" : std::string()) + "L" + std::to_string(level) + "/x" + std::to_string(x) + "/y" + std::to_string(y);
+  return (region != 0 ? "R" + std::to_string(region) + "/" : std::string()) + "L" + std::to_string(level) + "/x" +
+         std::to_string(x) + "/y" + std::to_string(y);
 }
 
 int PyramidInfo::sample_col(const TileKey& k, int i) const {
@@ -138,7 +139,10 @@ Pyramid::~Pyramid() {
   if (fd_ >= 0) ::close(fd_);
 }
 Pyramid::Pyramid(Pyramid&& o) noexcept
-    : fd_(std::exchange(o.fd_, -1)), path_(std::move(o.path_)), regions_(std::move(o.regions_)), index_(std::move(o.index_)),
+    : fd_(std::exchange(o.fd_, -1)),
+      path_(std::move(o.path_)),
+      regions_(std::move(o.regions_)),
+      index_(std::move(o.index_)),
       lookup_(std::move(o.lookup_)), level_base_(std::move(o.level_base_)) {}
 Pyramid& Pyramid::operator=(Pyramid&& o) noexcept {
   if (this != &o) {
@@ -262,8 +266,9 @@ Result<Pyramid> Pyramid::open(const std::string& path) {
   for (const PyramidInfo& info : pyr.regions_) {
     std::vector<std::size_t>& base = pyr.level_base_.emplace_back(static_cast<std::size_t>(info.max_level) + 2, slots);
     for (int l = 0; l <= info.max_level; ++l) {
-      base[static_cast<std::size_t>(l) + 1] =
-          base[static_cast<std::size_t>(l)] + static_cast<std::size_t>(info.tiles_x(l)) * static_cast<std::size_t>(info.tiles_y(l));
+      base[static_cast<std::size_t>(l) + 1] = base[static_cast<std::size_t>(l)] +
+                                              static_cast<std::size_t>(info.tiles_x(l)) *
+                                                  static_cast<std::size_t>(info.tiles_y(l));
     }
     slots = base.back();
   }
@@ -289,9 +294,10 @@ Result<Pyramid> Pyramid::open(const std::string& path) {
     t.geometric_error_m = e.geometric_error_m;
     t.min_height_m = e.min_height_m;
     t.max_height_m = e.max_height_m;
-    const std::size_t slot = pyr.level_base_[static_cast<std::size_t>(t.key.region)][static_cast<std::size_t>(t.key.level)] +
-                             static_cast<std::size_t>(t.key.y) * static_cast<std::size_t>(info.tiles_x(t.key.level)) +
-                             static_cast<std::size_t>(t.key.x);
+    const std::size_t slot =
+        pyr.level_base_[static_cast<std::size_t>(t.key.region)][static_cast<std::size_t>(t.key.level)] +
+        static_cast<std::size_t>(t.key.y) * static_cast<std::size_t>(info.tiles_x(t.key.level)) +
+        static_cast<std::size_t>(t.key.x);
     pyr.lookup_[slot] = static_cast<int>(pyr.index_.size());
     pyr.index_.push_back(t);
   }

@@ -131,7 +131,8 @@ void TilePager::run() {
       ++s.stats.failures;
       continue;
     }
-    auto mesh = std::make_shared<const ChunkMesh>(build_chunk_mesh(*tile, pyramid_->region(key.region), frame_, options_.geoid));
+    auto mesh = std::make_shared<const ChunkMesh>(
+        build_chunk_mesh(*tile, pyramid_->region(key.region), frame_, options_.geoid));
     const std::size_t bytes = mesh->bytes();
     std::lock_guard lock(s.mutex);
     ++s.stats.loads;

@@ -43,7 +43,8 @@ SvsRun run_svs(const std::string& args) {
 }
 
 std::array<int, 3> pixel(const display::Image& im, int x, int y) {
-  const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(x)) * 4;
+  const std::size_t i =
+      (static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) + static_cast<std::size_t>(x)) * 4;
   return {im.rgba[i], im.rgba[i + 1], im.rgba[i + 2]};
 }
 
@@ -162,7 +163,8 @@ TEST(SvsProgram, RenderDrawsEachRegionOfATwoRegionPyramid) {
   ASSERT_EQ(config.rc, 0) << config.output;
   const std::size_t lat_at = config.output.find("\nlat_deg = "), lon_at = config.output.find("\nlon_deg = ");
   ASSERT_TRUE(lat_at != std::string::npos && lon_at != std::string::npos) << config.output;
-  const double lat = std::atof(config.output.c_str() + lat_at + 11), lon = std::atof(config.output.c_str() + lon_at + 11);
+  const double lat = std::atof(config.output.c_str() + lat_at + 11);
+  const double lon = std::atof(config.output.c_str() + lon_at + 11);
   EXPECT_TRUE(lat > 35.0 && lat < 36.0 && lon > 138.0 && lon < 139.0) << lat << ", " << lon;
   const std::string fuji = dir.file("fuji.png"), kauai = dir.file("kauai.png");
   const SvsRun r1 = run_svs("render --pyramid '" + pyramid + "' --size 320x240 -o '" + fuji + "'");
