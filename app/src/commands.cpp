@@ -399,20 +399,26 @@ int command_run(const app::Config& cfg) {
     std::printf("svs run: %llu frames outside the terrain database (TERRAIN UNAVAILABLE)\n",
                 static_cast<unsigned long long>(loop.frames_outside_terrain()));
   }
+  if (loop.tile_failures() > 0) {
+    std::printf("svs run: %llu terrain tiles failed to load (logged; TERRAIN PARTIAL where they are missing)\n",
+                static_cast<unsigned long long>(loop.tile_failures()));
+  }
   if (loop.frames_below_terrain() > 0) {
     std::printf("svs run: %llu frames with the aircraft below the terrain (terrain removed, BELOW TERRAIN)\n",
                 static_cast<unsigned long long>(loop.frames_below_terrain()));
   }
-  char numbers[512];
+  char numbers[640];
   std::snprintf(numbers, sizeof numbers,
                 "\"width_px\": %lld, \"height_px\": %lld, \"triangles\": %zu, \"stride\": %d, \"remeshes\": %zu, "
-                "\"frames_outside_terrain\": %llu, \"frames_below_terrain\": %llu, \"discrete_errors\": %zu, "
+                "\"frames_outside_terrain\": %llu, \"frames_below_terrain\": %llu, \"tile_failures\": %llu, "
+                "\"discrete_errors\": %zu, "
                 "\"display_cautions\": %llu, "
                 "\"scene_scale\": {\"mean\": %.4f, \"min\": %.4f, \"changes\": %llu}",
                 static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
                 scene->mesh.triangle_count(), scene->mesh.stride, loop.remeshes(),
                 static_cast<unsigned long long>(loop.frames_outside_terrain()),
-                static_cast<unsigned long long>(loop.frames_below_terrain()), discrete_errors,
+                static_cast<unsigned long long>(loop.frames_below_terrain()),
+                static_cast<unsigned long long>(loop.tile_failures()), discrete_errors,
                 static_cast<unsigned long long>(loop.health().cautions_raised()), loop.scene_scale().mean(),
                 loop.scene_scale().min, static_cast<unsigned long long>(loop.degrade().scale_changes()));
   std::string events = "[";

@@ -152,6 +152,7 @@ Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const 
   renderer_.finish();
   out.finished = Clock::now();
   out.stats = std::move(*stats);
+  tile_failures_ += out.stats.tile_failures;
   if (!frame.profile) scale_.add(out.stats.scene_scale);
   return out;
 }

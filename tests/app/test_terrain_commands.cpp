@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 
@@ -226,6 +228,16 @@ TEST(SvsProgram, RenderAndGalleryOfACorruptPyramidFailWithTheCount) {
   const SvsRun g = run_svs("gallery --pyramid '" + bad + "' --size 320x240 --out '" + dir.file("g") + "'");
   EXPECT_EQ(g.rc, 1) << g.output;
   EXPECT_NE(g.output.find(" of pyramid " + bad + " failed to load"), std::string::npos) << g.output;
+
+  // svs run keeps running on it: the failures logged and counted, the view partial.
+  const SvsRun run = run_svs("run --pyramid '" + bad + "' --size 320x240 --frames 20 --out-dir '" + dir.file("run") + "'");
+  EXPECT_EQ(run.rc, 0) << run.output;
+  EXPECT_NE(run.output.find("terrain tiles failed to load"), std::string::npos) << run.output;
+  std::ifstream timing(dir.file("run") + "/timing.json");
+  const std::string json((std::istreambuf_iterator<char>(timing)), std::istreambuf_iterator<char>());
+  const std::size_t field = json.find("\"tile_failures\": ");
+  ASSERT_NE(field, std::string::npos) << json;
+  EXPECT_GE(std::atoi(json.c_str() + field + std::string("\"tile_failures\": ").size()), 1) << json;
 }
 
 }  // namespace

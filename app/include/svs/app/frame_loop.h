@@ -107,6 +107,9 @@ class FrameLoop {
   std::uint64_t frames_outside_terrain() const { return frames_outside_terrain_; }
   // Frames whose eye was more than kBelowTerrainFaultM under the terrain: terrain removed.
   std::uint64_t frames_below_terrain() const { return frames_below_terrain_; }
+  // Pyramid tiles that failed to load (CRC, bad heights, I/O): each is logged by
+  // the renderer, its parent drawn instead (or the sea, flagged TERRAIN PARTIAL).
+  std::uint64_t tile_failures() const { return tile_failures_; }
 
   // The eye against the DEM's height under the aircraft. More than this below
   // is a data fault (position or altitude wrong, or the wrong DEM): drawn, the
@@ -139,6 +142,7 @@ class FrameLoop {
   std::size_t remeshes_ = 0;
   std::uint64_t frames_outside_terrain_ = 0;
   std::uint64_t frames_below_terrain_ = 0;
+  std::uint64_t tile_failures_ = 0;
   ScaleSummary scale_;
 };
 
