@@ -131,6 +131,7 @@ Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const 
 
 bool FrameLoop::record_deadline(bool deadline_met, const display::FrameRecord* record, bool profiled) {
   const bool was = health_.caution();
+  if (record != nullptr) health_.record_skipped(record->skipped_before);
   state_.display_degraded = health_.record(deadline_met);
   if (options_.log_health && was != health_.caution()) {
     spdlog::warn("{} {}: DISPLAY caution {}", options_.log_name, record ? record->index : 0,

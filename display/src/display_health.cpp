@@ -18,4 +18,9 @@ bool DisplayHealth::record(bool deadline_met) {
   return caution_;
 }
 
+bool DisplayHealth::record_skipped(std::uint64_t slots) {
+  for (std::uint64_t i = 0; i < slots; ++i) record(false);
+  return caution_;
+}
+
 }  // namespace svs::display

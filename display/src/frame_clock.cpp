@@ -23,8 +23,10 @@ TimePoint FrameClock::begin_frame() {
   // The first slot whose start is not in the past: overruns skip slots.
   const double since_t0 = seconds_between(t0_, now);
   const auto earliest_slot = static_cast<std::uint64_t>(std::max(0.0, std::ceil(since_t0 / period_s_ - 1e-9)));
+  current_skipped_ = 0;
   if (earliest_slot > next_slot_) {
-    skipped_slots_ += earliest_slot - next_slot_;
+    current_skipped_ = earliest_slot - next_slot_;
+    skipped_slots_ += current_skipped_;
     next_slot_ = earliest_slot;
   }
   const TimePoint start =
@@ -45,6 +47,7 @@ const FrameRecord& FrameClock::end_frame() {
   r.frame_ms = (r.render_end_s - r.start_s) * 1000.0;
   const double deadline_s = static_cast<double>(current_slot_ + 1) * period_s_;
   r.deadline_met = r.render_end_s <= deadline_s;
+  r.skipped_before = current_skipped_;
   records_.push_back(r);
   return records_.back();
 }
@@ -73,8 +76,10 @@ FrameSummary summarize(const std::vector<FrameRecord>& records, double rate_hz,
   for (const auto& r : records) {
     ms.push_back(r.frame_ms);
     sum += r.frame_ms;
-    if (!r.deadline_met) ++s.missed;
+    if (!r.deadline_met) ++s.missed_frames;
   }
+  s.missed = s.missed_frames + skipped_slots;
+  s.slots = s.frames + skipped_slots;
   if (!records.empty()) {
     s.p50_ms = percentile(ms, 50.0);
     s.p99_ms = percentile(ms, 99.0);
@@ -86,12 +91,17 @@ FrameSummary summarize(const std::vector<FrameRecord>& records, double rate_hz,
 }
 
 std::string format_summary(const FrameSummary& s) {
-  char line[256];
+  char skipped[80] = "";
+  if (s.skipped_slots > 0) {
+    std::snprintf(skipped, sizeof skipped, " (%llu late, %llu skipped)", static_cast<unsigned long long>(s.missed_frames),
+                  static_cast<unsigned long long>(s.skipped_slots));
+  }
+  char line[320];
   std::snprintf(line, sizeof line,
-                "frames %llu | p50 %.2f ms | p99 %.2f ms | max %.2f ms | mean %.2f ms | missed %llu of %llu "
+                "frames %llu | p50 %.2f ms | p99 %.2f ms | max %.2f ms | mean %.2f ms | missed %llu of %llu%s "
                 "@ %.0f Hz (period %.2f ms) | wall %.2f s",
                 static_cast<unsigned long long>(s.frames), s.p50_ms, s.p99_ms, s.max_ms, s.mean_ms,
-                static_cast<unsigned long long>(s.missed), static_cast<unsigned long long>(s.frames),
+                static_cast<unsigned long long>(s.missed), static_cast<unsigned long long>(s.slots), skipped,
                 s.rate_hz, 1000.0 / s.rate_hz, s.wall_s);
   return line;
 }
@@ -123,11 +133,13 @@ Status write_timing_json(const std::string& path, const FrameSummary& s,
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "{\n  \"rate_hz\": %.3f,\n  \"period_ms\": %.4f,\n  \"frames\": %llu,\n  \"missed\": %llu,\n"
-                "  \"skipped_slots\": %llu,\n  \"p50_ms\": %.4f,\n  \"p99_ms\": %.4f,\n  \"max_ms\": %.4f,\n"
+                "  \"missed_frames\": %llu,\n  \"skipped_slots\": %llu,\n  \"slots\": %llu,\n"
+                "  \"p50_ms\": %.4f,\n  \"p99_ms\": %.4f,\n  \"max_ms\": %.4f,\n"
                 "  \"mean_ms\": %.4f,\n  \"wall_s\": %.4f,\n",
                 s.rate_hz, 1000.0 / s.rate_hz, static_cast<unsigned long long>(s.frames),
-                static_cast<unsigned long long>(s.missed),
-                static_cast<unsigned long long>(s.skipped_slots), s.p50_ms, s.p99_ms, s.max_ms,
+                static_cast<unsigned long long>(s.missed), static_cast<unsigned long long>(s.missed_frames),
+                static_cast<unsigned long long>(s.skipped_slots), static_cast<unsigned long long>(s.slots),
+                s.p50_ms, s.p99_ms, s.max_ms,
                 s.mean_ms, s.wall_s);
   out << buf;
   out << "  \"context\": " << (context_json.empty() ? "{}" : context_json) << ",\n";
@@ -136,9 +148,10 @@ Status write_timing_json(const std::string& path, const FrameSummary& s,
     const auto& r = records[i];
     std::snprintf(buf, sizeof buf,
                   "    {\"index\": %llu, \"start_s\": %.6f, \"render_end_s\": %.6f, \"frame_ms\": %.4f, "
-                  "\"deadline_met\": %s}%s\n",
+                  "\"deadline_met\": %s, \"skipped_before\": %llu}%s\n",
                   static_cast<unsigned long long>(r.index), r.start_s, r.render_end_s, r.frame_ms,
-                  r.deadline_met ? "true" : "false", i + 1 < records.size() ? "," : "");
+                  r.deadline_met ? "true" : "false", static_cast<unsigned long long>(r.skipped_before),
+                  i + 1 < records.size() ? "," : "");
     out << buf;
   }
   out << "  ]\n}\n";

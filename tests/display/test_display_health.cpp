@@ -31,6 +31,18 @@ TEST(DisplayHealth, ClearsOnlyAfterARunOfMetDeadlines) {
   EXPECT_EQ(h.cautions_raised(), 2u);
 }
 
+TEST(DisplayHealth, SkippedSlotsCountAsMissedDeadlinesInARow) {
+  DisplayHealth h({3, 5});
+  EXPECT_FALSE(h.record(false));      // the overrunning frame
+  EXPECT_TRUE(h.record_skipped(2));   // the two slots it ran over: third miss in a row
+  EXPECT_EQ(h.cautions_raised(), 1u);
+  DisplayHealth fresh({3, 5});
+  EXPECT_FALSE(fresh.record_skipped(0));  // nothing skipped: nothing recorded
+  EXPECT_FALSE(fresh.record(false));
+  EXPECT_FALSE(fresh.record(false));
+  EXPECT_TRUE(fresh.record(false));
+}
+
 TEST(TerrainCoverage, NoVoidNoGap) {
   const TerrainCoverage c = summarise_terrain_coverage(std::vector<float>(32 * 24, 0.0f), 1024, 768);
   EXPECT_FALSE(c.gap);

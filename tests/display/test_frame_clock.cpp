@@ -30,11 +30,17 @@ TEST(FrameClock, SummaryCountsMissedDeadlines) {
   }
   const FrameSummary s = summarize(records, 30.0, 1);
   EXPECT_EQ(s.frames, 4u);
-  EXPECT_EQ(s.missed, 1u);
+  // The late frame and the slot its overrun skipped: two missed deadlines of five slots.
+  EXPECT_EQ(s.missed_frames, 1u);
   EXPECT_EQ(s.skipped_slots, 1u);
+  EXPECT_EQ(s.missed, 2u);
+  EXPECT_EQ(s.slots, 5u);
   EXPECT_DOUBLE_EQ(s.max_ms, 40.0);
   EXPECT_DOUBLE_EQ(s.p50_ms, 16.0);
-  EXPECT_NE(format_summary(s).find("missed 1 of 4"), std::string::npos);
+  EXPECT_NE(format_summary(s).find("missed 2 of 5 (1 late, 1 skipped)"), std::string::npos) << format_summary(s);
+  const FrameSummary none = summarize(records, 30.0, 0);
+  EXPECT_EQ(none.missed, 1u);
+  EXPECT_NE(format_summary(none).find("missed 1 of 4 @"), std::string::npos) << format_summary(none);
 }
 
 TEST(FrameClock, StartsFramesOnFixedPeriodBoundaries) {
@@ -69,8 +75,11 @@ TEST(FrameClock, OverrunMissesDeadlineAndSkipsToNextSlot) {
   EXPECT_GE(second.start_s, 0.025);  // never starts in the past
   EXPECT_NEAR(std::remainder(second.start_s, 0.010), 0.0, 1e-6);  // on a period boundary
   const FrameSummary s = clock.summary();
-  EXPECT_EQ(s.missed, 1u + (second.deadline_met ? 0u : 1u));
   EXPECT_GE(s.skipped_slots, 1u);
+  EXPECT_EQ(second.skipped_before, s.skipped_slots);  // the skip is the second frame's to report
+  EXPECT_EQ(s.missed_frames, 1u + (second.deadline_met ? 0u : 1u));
+  EXPECT_EQ(s.missed, s.missed_frames + s.skipped_slots);  // every skipped slot is a missed deadline
+  EXPECT_EQ(s.slots, 2u + s.skipped_slots);
 }
 
 TEST(FrameClock, WritesTimingJsonWithSummaryAndRecords) {

@@ -18,6 +18,9 @@ class DisplayHealth {
   explicit DisplayHealth(DisplayHealthSettings settings = {}) : settings_(settings) {}
   // One frame's outcome; returns whether the caution is up after it.
   bool record(bool deadline_met);
+  // Slots the clock skipped after an overrun: each is a missed deadline (no
+  // new frame was shown in it), recorded before the frame that follows them.
+  bool record_skipped(std::uint64_t slots);
   bool caution() const { return caution_; }
   std::uint64_t cautions_raised() const { return raised_; }
 

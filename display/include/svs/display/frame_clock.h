@@ -4,6 +4,8 @@
 // glFinish) before its deadline t0 + (k+1)*period. A frame that runs over
 // misses its deadline; the clock then skips to the next whole period instead
 // of drifting, so the display keeps its fixed rate and every miss is recorded.
+// A skipped period is a slot the display showed no new frame in: each one
+// counts as a missed deadline too (FrameSummary::missed, the DISPLAY caution).
 #pragma once
 
 #include <cstdint>
@@ -21,13 +23,16 @@ struct FrameRecord {
   double render_end_s = 0.0;  // after glFinish
   double frame_ms = 0.0;      // render_end - start
   bool deadline_met = true;
+  std::uint64_t skipped_before = 0;  // slots skipped (after an overrun) between the previous frame and this one
 };
 
 struct FrameSummary {
   double rate_hz = 0.0;
   std::uint64_t frames = 0;
-  std::uint64_t missed = 0;      // deadlines missed
+  std::uint64_t missed = 0;         // deadlines missed: late frames + skipped slots
+  std::uint64_t missed_frames = 0;  // frames that finished after their deadline
   std::uint64_t skipped_slots = 0;  // periods with no frame started because of overruns
+  std::uint64_t slots = 0;          // frames + skipped slots: the periods the run covered
   double p50_ms = 0.0, p99_ms = 0.0, max_ms = 0.0, mean_ms = 0.0;
   double wall_s = 0.0;
 };
@@ -57,6 +62,7 @@ class FrameClock {
   std::uint64_t skipped_slots_ = 0;
   TimePoint current_start_{};
   std::uint64_t current_slot_ = 0;
+  std::uint64_t current_skipped_ = 0;
   std::vector<FrameRecord> records_;
 };
 
@@ -66,7 +72,8 @@ double percentile(std::vector<double> values, double p);
 FrameSummary summarize(const std::vector<FrameRecord>& records, double rate_hz,
                        std::uint64_t skipped_slots);
 
-// "frames 300 | p50 12.3 ms | p99 20.1 ms | max 25.0 ms | missed 0 of 300 @ 30 Hz"
+// "frames 300 | p50 12.3 ms | p99 20.1 ms | max 25.0 ms | missed 0 of 300 @ 30 Hz"; with
+// skipped slots "missed 5 of 302 (3 late, 2 skipped)": of the slots, not the frames.
 std::string format_summary(const FrameSummary& summary);
 
 // A JSON string literal (quotes included) for text such as file paths.
