@@ -682,6 +682,9 @@ std::vector<ConfigField> make_fields() {
                    [](auto& c) -> auto& { return c.terrain.dem; }));
   f.push_back(text("terrain", "geoid", "geoid", "GeographicLib geoid .pgm (e.g. egm96-5.pgm); empty = none",
                    [](auto& c) -> auto& { return c.terrain.geoid; }));
+  f.push_back(boolean("terrain", "assume_latlon", "assume-latlon",
+                      "take a GeoTIFF without GeoKeys (no CRS) as geographic lat/lon degrees; false = refuse it",
+                      [](auto& c) -> auto& { return c.terrain.assume_latlon; }));
   f.push_back(text("terrain", "pyramid", "pyramid", "tile pyramid from `svs prep`: chunked LOD terrain (overrides dem)",
                    [](auto& c) -> auto& { return c.terrain.pyramid; }));
   f.push_back(number("terrain", "tau_px", "tau", 0.25, 16.0, "LOD screen-space error bound, pixels",

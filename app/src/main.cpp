@@ -8,9 +8,11 @@
 //   svs bench [SCENARIO...] real-time frame-budget benchmark (docs/bench.md)
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "svs/app/bench.h"
@@ -73,6 +75,10 @@ bool build_config(const CommonOptions& o, svs::app::Config& cfg, CLI::App* cmd) 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Log lines (tile errors, missed deadlines, cautions) go to stderr: stdout
+  // carries each command's own output (summaries, tables, TOML) only.
+  spdlog::set_default_logger(
+      std::make_shared<spdlog::logger>("", std::make_shared<spdlog::sinks::stderr_color_sink_mt>()));
   CLI::App app{"SVS — synthetic vision display. Without a command: the built-in demo "
                "(scripted flight over procedural terrain, frames + timing in svs-out/)."};
   app.require_subcommand(0, 1);

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "svs/app/stop_signal.h"
 #include "svs/terrain/prep.h"
 
 namespace svs::app {
@@ -20,6 +21,8 @@ CLI::App* add_prep_command(CLI::App& app, PrepArgs& args) {
   cmd->add_option("--threads", args.threads, "worker threads (default: all cores)")->check(CLI::Range(0, 256));
   cmd->add_flag("--force", args.force, "rebuild even when the output is up to date");
   cmd->add_flag("-q,--quiet", args.quiet, "no progress bar");
+  cmd->add_flag("--assume-latlon", args.assume_latlon,
+                "take a GeoTIFF without GeoKeys as geographic lat/lon degrees (refused otherwise)");
   return cmd;
 }
 
@@ -38,14 +41,34 @@ void draw_bar(const char* stage, std::size_t done, std::size_t total) {
 }  // namespace
 
 int command_prep(const PrepArgs& args) {
+  install_stop_handlers();  // first: a signal during the read still ends prep cleanly
   terrain::PrepOptions options;
   options.threads = args.threads;
   options.force = args.force;
+  options.read.assume_latlon = args.assume_latlon;
+  options.cancelled = [] { return stop_requested() != 0; };
   if (!args.quiet && ::isatty(STDERR_FILENO)) options.progress = draw_bar;
+  if (!args.quiet) {
+    std::printf("prep: %zu input%s -> %s\n", args.inputs.size(), args.inputs.size() == 1 ? "" : "s", args.output.c_str());
+    std::fflush(stdout);
+  }
   auto summary = terrain::prep_terrain(args.inputs, args.output, options);
   if (!summary) {
     std::fprintf(stderr, "svs: error: %s\n", summary.error().message.c_str());
     return 1;
+  }
+  if (summary->bad_tiles > 0) {
+    std::fprintf(stderr, "prep: %s had %zu bad tiles (the first: %s): rebuilding it\n", args.output.c_str(),
+                 summary->bad_tiles, summary->first_bad_tile.c_str());
+  }
+  if (summary->implausible_heights > 0) {
+    std::fprintf(stderr, "prep: warning: %zu input heights outside the plausible range were taken as voids\n",
+                 summary->implausible_heights);
+  }
+  if (summary->cancelled) {
+    std::printf("prep: stopped by %s in the %s stage after %.2f s; nothing written, %s left as it was\n",
+                stop_signal_name(), summary->stage.c_str(), summary->seconds, args.output.c_str());
+    return stopped_exit_status();
   }
   if (summary->up_to_date) {
     std::printf("prep: %s is up to date (%zu tiles, %zu bytes); nothing to do\n", args.output.c_str(), summary->tiles,
@@ -55,7 +78,8 @@ int command_prep(const PrepArgs& args) {
   std::printf("prep: %zu tiles in %d levels, %zu bytes from %zu input bytes, %zu voids filled, %.2f s -> %s\n",
               summary->tiles, summary->levels, summary->bytes, summary->input_bytes, summary->void_count,
               summary->seconds, args.output.c_str());
-  return 0;
+  // A signal after the file was renamed into place: the pyramid is complete, the exit still says why.
+  return stopped_exit_status();
 }
 
 }  // namespace svs::app

@@ -45,9 +45,13 @@ Result<Scene> load_scene(const app::Config& cfg) {
     params.lon_center_deg = cfg.camera.lon_deg;
     scene.dem = terrain::make_procedural_terrain(params);
   } else {
-    auto dem = terrain::read_dem(cfg.terrain.dem);
+    auto dem = terrain::read_dem(cfg.terrain.dem, {.assume_latlon = cfg.terrain.assume_latlon});
     if (!dem) return dem.error();
     scene.dem = std::move(*dem);
+    if (scene.dem.implausible_count > 0) {
+      spdlog::warn("{}: {} heights outside the plausible range {:.0f}..{:.0f} m taken as voids", cfg.terrain.dem,
+                   scene.dem.implausible_count, terrain::kMinPlausibleHeightM, terrain::kMaxPlausibleHeightM);
+    }
     if (scene.dem.void_count > 0) {
       spdlog::info("{}: {} void cells filled by interpolation", cfg.terrain.dem, scene.dem.void_count);
     }

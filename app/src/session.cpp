@@ -5,11 +5,22 @@
 
 #include <spdlog/spdlog.h>
 
+#include "svs/core/limits.h"
 #include "svs/symbology/pfd.h"
 
 namespace svs::app {
 
+Status check_image_size(const app::Config& cfg) {
+  if (cfg.view.width_px * cfg.view.height_px > limits::kMaxImagePixels) {
+    return make_error(ErrorCode::kConfig, "image " + std::to_string(cfg.view.width_px) + "x" +
+                                              std::to_string(cfg.view.height_px) + " is over the image size limit of " +
+                                              std::to_string(limits::kMaxImagePixels) + " pixels (e.g. 4096x4096)");
+  }
+  return {};
+}
+
 Result<Session> open_session(const app::Config& cfg, bool window) {
+  if (Status s = check_image_size(cfg); !s) return s.error();
   const int w = static_cast<int>(cfg.view.width_px), h = static_cast<int>(cfg.view.height_px);
   auto platform = window ? display::create_x11_window_platform(w, h, "SVS") : display::create_headless_platform();
   if (!platform) return platform.error();

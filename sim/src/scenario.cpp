@@ -13,6 +13,7 @@
 #include "default_scenario.h"  // generated: sim/scenarios/default.toml
 #include "svs/terrain/procedural.h"
 #include "svs/terrain/runways.h"
+#include "svs/core/limits.h"
 #include "svs/core/units.h"
 
 namespace svs::sim {
@@ -318,6 +319,10 @@ Result<Scenario> parse_scenario(std::string_view toml_text, const std::filesyste
   if (seed < 0 || seed != std::floor(seed)) return r.range(root, "seed", "", "must be a whole number >= 0");
   sc.seed = static_cast<std::uint64_t>(seed);
   if (width < 64 || width > 8192 || height < 64 || height > 8192) return r.range(root, "width_px", "", "and height_px must be within 64..8192");
+  if (width * height > static_cast<double>(limits::kMaxImagePixels)) {
+    return r.range(root, "width_px", "", "x height_px must be at most " + std::to_string(limits::kMaxImagePixels) +
+                                             " pixels (the image size limit, e.g. 4096x4096)");
+  }
   sc.width_px = static_cast<int>(width);
   sc.height_px = static_cast<int>(height);
   if (sc.duration_s < 0.0 || sc.duration_s > 3600.0) return r.range(root, "duration_s", "", "must be within 0..3600");
@@ -383,6 +388,11 @@ Result<Scenario> parse_scenario(std::string_view toml_text, const std::filesyste
     if (sc.weather_period_s < 0.5 || sc.weather_period_s > 600.0) return r.range(*w, "period_s", "weather", "must be within 0.5..600");
     auto cells = table_array(*w, "cells", r);
     if (!cells) return cells.error();
+    if (cells->size() > limits::kMaxWeatherCells) {
+      return make_error(ErrorCode::kConfig, origin + ": weather.cells: " + std::to_string(cells->size()) +
+                                                " cells is over the limit of " + std::to_string(limits::kMaxWeatherCells) +
+                                                " weather cells a scenario may have");
+    }
     for (const toml::table* t : *cells) {
       const std::string T = "weather.cells";
       SVS_TRY(r.check_keys(*t, T, {"name", "lat_deg", "lon_deg", "along_nm", "right_nm", "radius_nm", "peak_dbz",

@@ -3,9 +3,33 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace svs::terrain {
+
+Status check_height_range(DemGrid& grid, const std::string& what) {
+  const std::size_t cells = grid.heights_m.size();
+  if (grid.void_mask.size() != cells) grid.void_mask.assign(cells, 0);
+  std::size_t implausible = 0;
+  for (std::size_t i = 0; i < cells; ++i) {
+    if (grid.void_mask[i] == 0 && !plausible_height_m(grid.heights_m[i])) {
+      grid.void_mask[i] = 1;
+      ++implausible;
+    }
+  }
+  grid.implausible_count = implausible;
+  if (cells > 0 && static_cast<double>(implausible) > kMaxImplausibleFraction * static_cast<double>(cells)) {
+    char why[256];
+    std::snprintf(why, sizeof why,
+                  ": %zu of %zu samples (%.1f %%) are outside the plausible height range %.0f..%.0f m (more than "
+                  "%.0f %% is refused): not a DEM, damaged, or the wrong byte order",
+                  implausible, cells, 100.0 * static_cast<double>(implausible) / static_cast<double>(cells),
+                  kMinPlausibleHeightM, kMaxPlausibleHeightM, 100.0 * kMaxImplausibleFraction);
+    return make_error(ErrorCode::kRange, what + why);
+  }
+  return {};
+}
 
 bool DemGrid::contains(double lat_deg, double lon_deg) const {
   return width >= 2 && height >= 2 && lat_deg >= lat_south_deg && lat_deg <= lat_north_deg &&

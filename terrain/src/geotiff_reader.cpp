@@ -143,7 +143,7 @@ struct Decoder {
 
 }  // namespace
 
-Result<DemGrid> read_geotiff(const std::string& path) {
+Result<DemGrid> read_geotiff(const std::string& path, const DemReadOptions& read_options) {
   namespace fs = std::filesystem;
   const auto fail = [&](ErrorCode code, const std::string& why) {
     return make_error(code, "GeoTIFF " + path + ": " + why);
@@ -219,8 +219,14 @@ Result<DemGrid> read_geotiff(const std::string& path) {
   std::unique_ptr<GTIF, GtifCloser> gtif(GTIFNewEx(t, on_geotiff_error, nullptr));
   if (!gtif) return tiff_fail(ErrorCode::kFormat, "unreadable GeoKey directory");
   unsigned short model_type = 0;
-  if (GTIFKeyGet(gtif.get(), GTModelTypeGeoKey, &model_type, 0, 1) == 1 &&
-      model_type != ModelTypeGeographic) {
+  const bool has_model_type = GTIFKeyGet(gtif.get(), GTModelTypeGeoKey, &model_type, 0, 1) == 1;
+  if (!has_model_type && !read_options.assume_latlon) {
+    return fail(ErrorCode::kUnsupported,
+                "no GeoKeys (GTModelTypeGeoKey): the raster's CRS is unknown, so its tiepoint may not be "
+                "lat/lon; refused (to take it as geographic degrees: [terrain] assume_latlon = true, or "
+                "svs prep --assume-latlon)");
+  }
+  if (has_model_type && model_type != ModelTypeGeographic) {
     return fail(ErrorCode::kUnsupported, "model type " + std::to_string(model_type) +
                                              " is not geographic lat/lon (projected rasters are "
                                              "not supported)");
@@ -366,6 +372,7 @@ Result<DemGrid> read_geotiff(const std::string& path) {
     }
   }
 
+  if (Status s = check_height_range(grid, "GeoTIFF " + path); !s) return s.error();
   fill_voids(grid);
   return grid;
 }

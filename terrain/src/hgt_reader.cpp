@@ -121,6 +121,7 @@ Result<DemGrid> read_hgt(const std::string& path) {
       grid.heights_m[i] = value;
     }
   }
+  if (Status s = check_height_range(grid, "SRTM tile " + path); !s) return s.error();
   fill_voids(grid);
   return grid;
 }

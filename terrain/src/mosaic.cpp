@@ -78,6 +78,7 @@ Result<DemGrid> mosaic_dems(const std::vector<DemGrid>& grids) {
       out.void_mask[i] = 1;
     }
   }
+  for (const DemGrid& g : grids) out.implausible_count += g.implausible_count;
   out.source = "mosaic:";
   for (std::size_t i = 0; i < grids.size(); ++i) out.source += (i ? "+" : "") + grids[i].source;
   fill_voids(out);
@@ -85,11 +86,11 @@ Result<DemGrid> mosaic_dems(const std::vector<DemGrid>& grids) {
   return out;
 }
 
-Result<DemGrid> read_dem_mosaic(const std::vector<std::string>& paths) {
+Result<DemGrid> read_dem_mosaic(const std::vector<std::string>& paths, const DemReadOptions& options) {
   std::vector<DemGrid> grids;
   grids.reserve(paths.size());
   for (const std::string& p : paths) {
-    auto g = read_dem(p);
+    auto g = read_dem(p, options);
     if (!g) return g.error();
     grids.push_back(std::move(*g));
   }

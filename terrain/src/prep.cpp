@@ -36,13 +36,21 @@ double metres_per_deg_lon(double lat_rad) {
   return std::max(1.0, 111412.84 * std::cos(lat_rad) - 93.5 * std::cos(3.0 * lat_rad));
 }
 
+bool cancel_requested(const PrepOptions& options) { return options.cancelled && options.cancelled(); }
+
 // Runs fn(i) for i in [0, n) on `threads` workers; reports progress from the
-// calling thread.
+// calling thread. Returns false when options.cancelled stopped it (the items
+// not yet started are left undone).
 template <typename Fn>
-void parallel_for(std::size_t n, int threads, const char* stage, const PrepOptions& options, Fn&& fn) {
+bool parallel_for(std::size_t n, int threads, const char* stage, const PrepOptions& options, Fn&& fn) {
   std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> cancelled{false};
   const auto worker = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+      if (cancelled.load() || cancel_requested(options)) {
+        cancelled = true;
+        break;
+      }
       fn(i);
       done.fetch_add(1);
     }
@@ -55,13 +63,15 @@ void parallel_for(std::size_t n, int threads, const char* stage, const PrepOptio
   } else {
     // The caller's thread reports while the pool works (plus one worker of its own when alone).
     if (extra == 0) pool.emplace_back(worker);
-    while (done.load() < n) {
+    while (done.load() < n && !cancelled.load()) {
       options.progress(stage, done.load(), n);
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   }
   for (auto& t : pool) t.join();
+  if (cancelled.load()) return false;
   if (options.progress) options.progress(stage, n, n);
+  return true;
 }
 
 struct Mosaic {
@@ -80,7 +90,7 @@ std::vector<std::uint8_t> horizon_map(const Mosaic& m, const PrepOptions& option
   std::vector<std::uint8_t> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(hgt) * kTileHorizonAzimuths);
   std::vector<int> steps;
   for (double t = 1.0; t < 1e6; t = std::max(t + 1.0, std::floor(t * 1.4))) steps.push_back(static_cast<int>(t));
-  parallel_for(static_cast<std::size_t>(hgt), threads, "horizons", options, [&](std::size_t row) {
+  const bool complete = parallel_for(static_cast<std::size_t>(hgt), threads, "horizons", options, [&](std::size_t row) {
     const int r = static_cast<int>(row);
     const double mx = m.metres_per_col[row], my = m.metres_per_row;
     for (int c = 0; c < w; ++c) {
@@ -103,6 +113,7 @@ std::vector<std::uint8_t> horizon_map(const Mosaic& m, const PrepOptions& option
       }
     }
   });
+  if (!complete) out.clear();  // cancelled
   return out;
 }
 
@@ -191,6 +202,10 @@ std::uint32_t file_fingerprint(const std::vector<std::string>& inputs, const Pre
   std::uint32_t fp = crc32_of(&kPyramidVersion, sizeof kPyramidVersion);
   const int consts[3] = {kTileSamples, kTileHorizonAzimuths, static_cast<int>(options.horizon_max_distance_m)};
   fp = crc32_of(consts, sizeof consts, fp);
+  if (options.read.assume_latlon) {  // the same bytes read another way are another pyramid
+    static constexpr char kAssumed[] = "assume_latlon";
+    fp = crc32_of(kAssumed, sizeof kAssumed, fp);
+  }
   input_bytes = 0;
   std::vector<char> buf(1 << 20);
   for (const std::string& p : inputs) {
@@ -212,7 +227,25 @@ int thread_count(const PrepOptions& options) {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
+PrepSummary cancelled_in(const char* stage) {
+  PrepSummary s;
+  s.cancelled = true;
+  s.stage = stage;
+  return s;
+}
+
 }  // namespace
+
+PyramidCheck verify_pyramid_tiles(const Pyramid& pyramid) {
+  PyramidCheck check;
+  for (const TileIndexEntry& e : pyramid.index()) {
+    ++check.tiles;
+    if (auto tile = pyramid.read_tile(e); !tile) {
+      if (check.bad_tiles++ == 0) check.first_error = tile.error().message;
+    }
+  }
+  return check;
+}
 
 Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output, std::uint32_t fingerprint,
                                   const PrepOptions& options) {
@@ -243,6 +276,7 @@ Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output,
         std::abs(dem.lon_step_deg()) * metres_per_deg_lon(dem.row_lat_deg(r) * std::numbers::pi / 180.0);
   }
   const std::vector<std::uint8_t> horizons = horizon_map(m, options, threads);
+  if (horizons.empty()) return cancelled_in("horizons");
 
   std::vector<TileKey> keys;
   for (int l = 0; l <= info.max_level; ++l) {
@@ -251,8 +285,10 @@ Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output,
     }
   }
   std::vector<TerrainTile> tiles(keys.size());
-  parallel_for(keys.size(), threads, "tiles", options,
-               [&](std::size_t i) { tiles[i] = make_tile(m, info, horizons, keys[i]); });
+  if (!parallel_for(keys.size(), threads, "tiles", options,
+                    [&](std::size_t i) { tiles[i] = make_tile(m, info, horizons, keys[i]); })) {
+    return cancelled_in("tiles");
+  }
 
   // Monotone errors, finest level first: a parent never claims less error than a child.
   std::vector<std::size_t> level_base(static_cast<std::size_t>(info.max_level) + 2, 0);
@@ -273,7 +309,7 @@ Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output,
 
   std::vector<std::vector<std::uint8_t>> stored(tiles.size());
   std::vector<std::uint32_t> raw_sizes(tiles.size());
-  parallel_for(tiles.size(), threads, "compress", options, [&](std::size_t i) {
+  const bool compressed = parallel_for(tiles.size(), threads, "compress", options, [&](std::size_t i) {
     const std::vector<std::uint8_t> raw = encode_tile(tiles[i]);
     raw_sizes[i] = static_cast<std::uint32_t>(raw.size());
     uLongf len = compressBound(static_cast<uLong>(raw.size()));
@@ -281,6 +317,7 @@ Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output,
     ::compress2(stored[i].data(), &len, raw.data(), static_cast<uLong>(raw.size()), 6);
     stored[i].resize(len);
   });
+  if (!compressed) return cancelled_in("compress");
 
   // ---- write: temp file, then rename ----
   const std::string tmp = output + ".tmp-" + std::to_string(::getpid());
@@ -290,7 +327,12 @@ Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output,
   bool ok = std::fwrite(&header, sizeof header, 1, f) == 1;
   std::vector<layout::IndexEntry> index(tiles.size());
   std::uint64_t offset = sizeof header;
+  bool cancelled = false;
   for (std::size_t i = 0; i < tiles.size() && ok; ++i) {
+    if (i % 64 == 0 && cancel_requested(options)) {
+      cancelled = true;
+      break;
+    }
     ok = std::fwrite(stored[i].data(), 1, stored[i].size(), f) == stored[i].size();
     layout::IndexEntry& e = index[i];
     e.level = static_cast<std::uint8_t>(tiles[i].key.level);
@@ -329,6 +371,10 @@ Result<PrepSummary> build_pyramid(const DemGrid& dem, const std::string& output,
   ok = ok && std::fseek(f, 0, SEEK_SET) == 0 && std::fwrite(&header, sizeof header, 1, f) == 1;
   ok = (std::fclose(f) == 0) && ok;
   std::error_code ec;
+  if (cancelled || (ok && cancel_requested(options))) {
+    std::filesystem::remove(tmp, ec);
+    return cancelled_in("write");
+  }
   if (!ok) {
     std::filesystem::remove(tmp, ec);
     return make_error(ErrorCode::kIo, "prep: write to " + tmp + " failed (disk full?)");
@@ -358,9 +404,16 @@ Result<PrepSummary> prep_terrain(const std::vector<std::string>& inputs, const s
   }
   std::size_t input_bytes = 0;
   const std::uint32_t fp = file_fingerprint(inputs, options, input_bytes);
+  std::size_t bad_tiles = 0;
+  std::string first_bad_tile;
   if (!options.force) {
     auto existing = Pyramid::open(output);
-    if (existing && existing->info().input_fingerprint == fp) {
+    // Up to date only when every tile still reads back: a damaged file is rebuilt.
+    const PyramidCheck check =
+        existing && existing->info().input_fingerprint == fp ? verify_pyramid_tiles(*existing) : PyramidCheck{};
+    bad_tiles = check.bad_tiles;
+    first_bad_tile = check.first_error;
+    if (existing && existing->info().input_fingerprint == fp && check.bad_tiles == 0) {
       PrepSummary s;
       s.up_to_date = true;
       s.tiles = existing->index().size();
@@ -373,10 +426,21 @@ Result<PrepSummary> prep_terrain(const std::vector<std::string>& inputs, const s
       return s;
     }
   }
-  auto dem = read_dem_mosaic(inputs);
+  const auto stopped_reading = [&] {
+    PrepSummary s = cancelled_in("read");
+    s.input_bytes = input_bytes;
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s;
+  };
+  if (cancel_requested(options)) return stopped_reading();
+  auto dem = read_dem_mosaic(inputs, options.read);
   if (!dem) return dem.error();
+  if (cancel_requested(options)) return stopped_reading();
   auto summary = build_pyramid(*dem, output, fp, options);
   if (!summary) return summary;
+  summary->bad_tiles = bad_tiles;
+  summary->first_bad_tile = first_bad_tile;
+  summary->implausible_heights = dem->implausible_count;
   summary->input_bytes = input_bytes;
   summary->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return summary;

@@ -13,6 +13,7 @@
 #include <zlib.h>
 
 #include "pyramid_layout.h"
+#include "svs/terrain/dem.h"
 
 namespace svs::terrain {
 
@@ -276,6 +277,17 @@ Result<TerrainTile> Pyramid::read_tile(const TileIndexEntry& entry) const {
   auto tile = decode_tile(raw.data(), raw.size());
   if (!tile) return make_error(tile.error().code, name + ": " + tile.error().message);
   if (!(tile->key == entry.key)) return make_error(ErrorCode::kFormat, name + ": blob holds " + tile->key.to_string());
+  // A valid CRC only says the bytes are as written: heights that are not
+  // terrain (NaN, +-1e30, beyond dem.h's plausible range) make the tile bad,
+  // reported and counted like a corrupt one, never drawn as a hole or a wall.
+  std::size_t implausible = 0;
+  for (const float h : tile->heights_m) implausible += plausible_height_m(h) ? 0 : 1;  // NaN is not plausible
+  if (implausible > 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, ": %zu of %zu heights are not finite or outside %.0f..%.0f m, tile is bad", implausible,
+                  tile->heights_m.size(), kMinPlausibleHeightM, kMaxPlausibleHeightM);
+    return make_error(ErrorCode::kFormat, name + buf);
+  }
   return tile;
 }
 

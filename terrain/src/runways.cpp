@@ -4,10 +4,14 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <system_error>
+
+#include "svs/core/limits.h"
 
 namespace svs::terrain {
 namespace {
@@ -88,7 +92,10 @@ Result<RunwayTable> parse_runways_csv(std::string_view text) {
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty() || line == "\r") continue;
-    ++table.rows;
+    if (++table.rows > limits::kMaxRunwayRows) {
+      return make_error(ErrorCode::kRange, "runways CSV: more than " + std::to_string(limits::kMaxRunwayRows) +
+                                               " rows (the runway rows limit; OurAirports' whole world has about 47,000)");
+    }
     const std::vector<std::string> f = split_csv_line(line);
     std::string why;
     const auto text_of = [&](const char* name) -> std::string {
@@ -143,6 +150,12 @@ Result<RunwayTable> parse_runways_csv(std::string_view text) {
 }
 
 Result<RunwayTable> read_runways_csv(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > limits::kMaxRunwayFileBytes) {
+    return make_error(ErrorCode::kRange, path + ": " + std::to_string(bytes) + " bytes is over the runways file limit of " +
+                                             std::to_string(limits::kMaxRunwayFileBytes) + " bytes");
+  }
   std::ifstream file(path, std::ios::binary);
   if (!file) return make_error(ErrorCode::kIo, "cannot open runways file " + path);
   std::ostringstream text;

@@ -118,6 +118,13 @@ void fill_voids(DemGrid& grid) {
   double ew = grid.width > 1 ? std::abs(grid.lon_step_deg()) * std::cos(mid_lat_rad) : 0.0;
   double ns = grid.height > 1 ? std::abs(grid.lat_step_deg()) : 0.0;
   if (!(std::isfinite(ew) && ew > 0.0 && std::isfinite(ns) && ns > 0.0)) ew = ns = 1.0;
+  // Only their ratio matters to the weights, which are float: scaled so the
+  // shorter step is 1, a bogus header's 1e-300-degree spacing cannot make
+  // them infinite (and the fill NaN).
+  const double shorter = std::min(ew, ns);
+  ew /= shorter;
+  ns /= shorter;
+  if (!(std::isfinite(ew) && std::isfinite(ns) && std::max(ew, ns) < 1e6)) ew = ns = 1.0;
 
   std::vector<float> weighted_sum(n, 0.0f);
   std::vector<float> weight_sum(n, 0.0f);

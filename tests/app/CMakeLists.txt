@@ -24,3 +24,23 @@ set_tests_properties(Svs.RunStoppedBySigtermWritesItsTiming Svs.ReplayStoppedByS
 add_test(NAME Svs.PortsAreExclusiveAndWritesFailLoudly
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_outputs_fail_loudly.sh $<TARGET_FILE:svs> ${CMAKE_CURRENT_BINARY_DIR}/outputs)
 set_tests_properties(Svs.PortsAreExclusiveAndWritesFailLoudly PROPERTIES LABELS cli TIMEOUT 120)
+
+# SIGTERM ends svs prep cleanly: the summary of how far it got, no pyramid and
+# no temporary file left, exit 143 (77: no shared data here).
+add_test(NAME Svs.PrepStoppedBySigtermLeavesNothingBehind
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_stop_signal.sh $<TARGET_FILE:svs> ${svs_signal_dir}/prep TERM
+          prep ${SVS_SHARED_DATA_DIR}/dem/N22W160.hgt)
+set_tests_properties(Svs.PrepStoppedBySigtermLeavesNothingBehind PROPERTIES LABELS cli TIMEOUT 180 SKIP_RETURN_CODE 77)
+
+# Input sanity (issue 17): the documented size caps refuse their input in one
+# line; a pyramid with bad tiles is rebuilt, not "up to date"; tile errors go
+# to stderr.
+add_test(NAME Svs.SizeCapsRefuseTheirInputInOneLine
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_input_limits.sh $<TARGET_FILE:svs> ${CMAKE_CURRENT_BINARY_DIR}/limits
+          ${CMAKE_SOURCE_DIR}/sim/scenarios/default.toml)
+add_test(NAME Svs.PrepRebuildsBadTilesAndTileErrorsGoToStderr
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_tiles.sh $<TARGET_FILE:svs> ${CMAKE_CURRENT_BINARY_DIR}/bad-tiles
+          ${SVS_SHARED_DATA_DIR}/dem/N22W160.hgt)
+set_tests_properties(Svs.SizeCapsRefuseTheirInputInOneLine Svs.PrepRebuildsBadTilesAndTileErrorsGoToStderr
+  PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
+

@@ -4,6 +4,7 @@ svs_add_test(test_terrain
     test_hgt_reader.cpp
     test_geotiff_reader.cpp
     test_malformed_files.cpp
+    test_input_sanity.cpp
     test_void_fill.cpp
     test_procedural.cpp
     test_grid_mesh.cpp

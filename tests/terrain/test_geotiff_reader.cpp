@@ -156,14 +156,15 @@ TEST(GeoTiffReader, ReadsUInt16AndInt32Samples) {
     s.width = 3;
     s.height = 2;
     s.sample_format = 1;
-    s.samples = test::to_le_bytes(std::vector<std::uint16_t>{0, 1, 60000, 3, 4, 65535});
+    s.samples = test::to_le_bytes(std::vector<std::uint16_t>{0, 1, 8000, 3, 4, 65535});
     s.gdal_nodata = "65535";
     const std::string path = dir.file("u16.tif");
     test::write_file(path, test::make_geotiff(s));
     Result<DemGrid> dem = read_geotiff(path);
     ASSERT_TRUE(dem.ok()) << dem.error().message;
-    EXPECT_FLOAT_EQ(dem->at(2, 0), 60000.0f);
+    EXPECT_FLOAT_EQ(dem->at(2, 0), 8000.0f);
     EXPECT_EQ(dem->void_count, 1u);
+    EXPECT_EQ(dem->implausible_count, 0u);
   }
   {
     test::GeoTiffSpec s;

@@ -31,6 +31,7 @@ void expect_error_or_consistent(const Result<DemGrid>& r, const std::string& pat
   ASSERT_EQ(g.void_mask.size(), n);
   ASSERT_LE(g.void_count, n);
   for (float h : g.heights_m) ASSERT_TRUE(std::isfinite(h));
+  for (float h : g.heights_m) ASSERT_TRUE(plausible_height_m(h)) << h;  // implausible samples are voids
   EXPECT_LE(g.lat_south_deg, g.lat_north_deg);
   EXPECT_LE(g.lon_west_deg, g.lon_east_deg);
 }
@@ -69,7 +70,9 @@ TEST(ReaderFuzz, HgtReaderSurvivesRandomFiles) {
     const Result<DemGrid> r = read_hgt(path);
     expect_error_or_consistent(r, path);
     if (size == 1201u * 1201u * 2u && path.find("N22W160") != std::string::npos) {
-      EXPECT_TRUE(r.ok());
+      // Right size and name, but noise: about 85 % of the heights are implausible.
+      ASSERT_FALSE(r.ok()) << "a tile of random bytes loaded";
+      EXPECT_EQ(r.error().code, ErrorCode::kRange) << r.error().message;
     }
   }
 }
@@ -113,11 +116,13 @@ std::vector<std::vector<unsigned char>> tiff_seeds() {
 TEST(ReaderFuzz, GeoTiffReaderSurvivesMutatedFiles) {
   test::TempDir dir;
   const auto seeds = tiff_seeds();
+  // The last seed has no GeoKeys: read as the user who asks for lat/lon would.
+  const DemReadOptions latlon{.assume_latlon = true};
   // The seeds themselves are valid.
   for (std::size_t k = 0; k < seeds.size(); ++k) {
     const std::string path = dir.file("seed" + std::to_string(k) + ".tif");
     test::write_file(path, seeds[k]);
-    const Result<DemGrid> r = read_geotiff(path);
+    const Result<DemGrid> r = read_geotiff(path, latlon);
     ASSERT_TRUE(r.ok()) << r.error().message;
   }
   std::mt19937 rng(0x5eed0002);
@@ -128,7 +133,7 @@ TEST(ReaderFuzz, GeoTiffReaderSurvivesMutatedFiles) {
     for (int k = 0; k < rounds; ++k) bytes = mutate(std::move(bytes), rng);
     const std::string path = dir.file("m.tif");
     test::write_file(path, bytes);
-    const Result<DemGrid> r = read_geotiff(path);
+    const Result<DemGrid> r = read_geotiff(path, latlon);
     expect_error_or_consistent(r, path);
     accepted += r.ok();
   }

@@ -63,6 +63,21 @@ TEST(VoidFill, HoleOnTheEdgeGetsPlausibleValues) {
     }
 }
 
+TEST(VoidFill, AbsurdlySmallSpacingStillGivesFiniteFills) {
+  // A bogus GeoTIFF header can claim 1e-300-degree samples: the weights must not overflow.
+  DemGrid g = plane_grid(6, 5);
+  g.lat_south_deg = 1.0 - 1e-300;
+  g.lon_east_deg = 1e-290;
+  punch(g, 2, 1, 2, 2);
+  fill_voids(g);
+  EXPECT_EQ(g.void_count, 4u);
+  for (float h : g.heights_m) {
+    EXPECT_TRUE(std::isfinite(h));
+    EXPECT_GE(h, 100.0f);
+    EXPECT_LE(h, 170.0f);
+  }
+}
+
 TEST(VoidFill, AllVoidGridIsZero) {
   DemGrid g = plane_grid(7, 5);
   punch(g, 0, 0, 7, 5);

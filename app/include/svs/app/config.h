@@ -23,6 +23,7 @@ struct TerrainConfig {
   std::string dem;              // DEM file (.hgt / .tif); empty = built-in procedural terrain
   std::string geoid;            // GeographicLib .pgm geoid; empty = heights taken as ellipsoidal
   std::string pyramid;          // `svs prep` tile pyramid: chunked LOD instead of the DEM grid mesh
+  bool assume_latlon = false;   // a GeoTIFF without GeoKeys taken as lat/lon degrees (else refused)
   double tau_px = 1.0;          // LOD screen-space error bound, pixels
   std::int64_t cache_mb = 192;  // LOD tile cache budget
   double radius_m = 40000.0;    // half side of the meshed window around the camera

@@ -1,5 +1,7 @@
 // `svs prep`: DEM files -> terrain tile pyramid (terrain/prep.h), with a
-// progress bar on a terminal and a one-line summary.
+// progress bar on a terminal and a one-line summary. SIGINT / SIGTERM end it
+// cleanly: the temporary file removed, the summary of how far it got, exit
+// 128 + the signal.
 #pragma once
 
 #include <string>
@@ -17,6 +19,7 @@ struct PrepArgs {
   int threads = 0;
   bool force = false;
   bool quiet = false;
+  bool assume_latlon = false;  // a GeoTIFF without GeoKeys taken as lat/lon degrees
 };
 
 // Registers the subcommand on app; returns it (check ->parsed()).

@@ -18,8 +18,12 @@ struct Session {
   std::unique_ptr<display::Renderer> renderer;
 };
 
+// view.width_px x view.height_px within limits::kMaxImagePixels (a one-line error naming the limit).
+Status check_image_size(const app::Config& cfg);
+
 // Headless (surfaceless EGL) or an X11 window of the configured size (the
 // frame's settings come with each FrameView). The GL description is logged at info level.
+// Refuses an image over the size limit before any GL is opened.
 Result<Session> open_session(const app::Config& cfg, bool window);
 
 // The symbology's font, rasterised for the display size (18 px at 1024x768).

@@ -25,6 +25,7 @@ struct DemGrid {
   std::vector<float> heights_m;     // width*height, row-major, voids already filled
   std::vector<std::uint8_t> void_mask;  // 1 where the source had no data (filled here), else 0
   std::size_t void_count = 0;       // number of source voids (filled for display)
+  std::size_t implausible_count = 0;  // samples outside the plausible height range, made voids (in void_count)
   std::string source;               // file name or "procedural:<seed>"
 
   float at(int col, int row) const { return heights_m[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(col)]; }
@@ -42,6 +43,21 @@ struct DemGrid {
   Extreme highest() const;
   Extreme lowest() const;
 };
+
+// Earth's terrain spans about -430 m (Dead Sea shore) to 8849 m (Everest): a
+// height outside [kMinPlausibleHeightM, kMaxPlausibleHeightM] (or not finite)
+// is not terrain but a damaged sample, a wrong byte order or not a DEM at all.
+inline constexpr double kMinPlausibleHeightM = -500.0;
+inline constexpr double kMaxPlausibleHeightM = 9000.0;
+// A file with more implausible samples than this fraction is refused.
+inline constexpr double kMaxImplausibleFraction = 0.01;
+inline bool plausible_height_m(double h) { return h >= kMinPlausibleHeightM && h <= kMaxPlausibleHeightM; }
+
+// The readers' range check, before fill_voids: every non-void sample outside
+// the plausible range becomes a void, counted in implausible_count; more than
+// kMaxImplausibleFraction of all samples is Error kRange naming `what` (the
+// file) and the count.
+Status check_height_range(DemGrid& grid, const std::string& what);
 
 // Fills voids (void_mask==1) by interpolation from the nearest valid samples
 // in the 8 grid directions (inverse-distance weighted); sets void_count.

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "svs/terrain/dem.h"
+#include "svs/terrain/dem_readers.h"
 
 namespace svs::terrain {
 
@@ -20,6 +21,6 @@ namespace svs::terrain {
 Result<DemGrid> mosaic_dems(const std::vector<DemGrid>& grids);
 
 // read_dem on every path, then mosaic_dems. One path: that grid as read.
-Result<DemGrid> read_dem_mosaic(const std::vector<std::string>& paths);
+Result<DemGrid> read_dem_mosaic(const std::vector<std::string>& paths, const DemReadOptions& options = {});
 
 }  // namespace svs::terrain

@@ -5,7 +5,10 @@
 // file and renamed, so an interrupted run never leaves a valid-looking
 // pyramid. The header carries a fingerprint of the inputs (names, sizes,
 // content CRC32) and the format version: a rerun on unchanged input finds it
-// and does nothing.
+// and, when every tile still reads back (CRC, inflate, plausible heights),
+// does nothing; a pyramid with bad tiles is rebuilt. A cancel predicate (a
+// signal) ends the run between work items: the temporary file is removed and
+// the summary says how far it got.
 #pragma once
 
 #include <cstddef>
@@ -15,6 +18,8 @@
 
 #include "svs/core/result.h"
 #include "svs/terrain/dem.h"
+#include "svs/terrain/dem_readers.h"
+#include "svs/terrain/pyramid.h"
 
 namespace svs::terrain {
 
@@ -22,12 +27,21 @@ struct PrepOptions {
   int threads = 0;       // 0: hardware concurrency
   bool force = false;    // rebuild even when up to date
   double horizon_max_distance_m = 30000.0;
+  DemReadOptions read;   // how the inputs are read (assume_latlon)
   // Called from the calling thread only, a few times a second and at the end.
   std::function<void(const char* stage, std::size_t done, std::size_t total)> progress;
+  // Polled by every worker between items and between stages (it must be
+  // cheap and thread-safe, e.g. a signal flag); true ends the run cancelled.
+  std::function<bool()> cancelled;
 };
 
 struct PrepSummary {
   bool up_to_date = false;  // nothing was done
+  bool cancelled = false;   // options.cancelled ended the run: no output written, the temporary removed
+  std::string stage;        // cancelled: the stage it was in ("read", "horizons", "tiles", "compress", "write")
+  std::size_t bad_tiles = 0;  // tiles of the existing up-to-date pyramid that did not read back (rebuilt)
+  std::string first_bad_tile; // the first one's error
+  std::size_t implausible_heights = 0;  // input samples outside the plausible range, made voids
   std::size_t tiles = 0;
   int levels = 0;
   std::size_t bytes = 0;         // output file size
@@ -36,6 +50,15 @@ struct PrepSummary {
   double seconds = 0.0;
   double max_geometric_error_m = 0.0;  // of the root tile
 };
+
+// Reads every tile of an existing pyramid back (CRC32, inflate, decode,
+// plausible heights): the number that fail, and the first failure's message.
+struct PyramidCheck {
+  std::size_t tiles = 0;
+  std::size_t bad_tiles = 0;
+  std::string first_error;
+};
+PyramidCheck verify_pyramid_tiles(const Pyramid& pyramid);
 
 // Reads the inputs (read_dem_mosaic) and builds the pyramid.
 Result<PrepSummary> prep_terrain(const std::vector<std::string>& inputs, const std::string& output,
