@@ -1,5 +1,5 @@
 # The svs program: subcommands, the whole-program configuration, the frame
-# loop shared by run / replay / bench, the gallery, interactive controls and
+# loop shared by run / replay / bench / soak, the gallery, interactive controls and
 # the datalink, terrain and weather tools. A library so the replay-driven
 # end-to-end tests and the config tests call it directly; main.cpp only parses
 # the command line.
@@ -20,6 +20,7 @@ add_library(svs_app STATIC
   src/commands.cpp
   src/replay.cpp
   src/bench.cpp
+  src/soak.cpp
   src/scenario_commands.cpp
   src/datalink_options.cpp
   src/live_datalink.cpp

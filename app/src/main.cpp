@@ -6,6 +6,7 @@
 //   svs gallery [options]   one PNG per rendering method (docs/rendering.md)
 //   svs config [options]    print the effective configuration as TOML
 //   svs bench [SCENARIO...] real-time frame-budget benchmark (docs/bench.md)
+//   svs soak --minutes N    the display with a live, faulty datalink for a long run (docs/soak.md)
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -20,6 +21,7 @@
 #include "svs/app/monitor.h"
 #include "svs/app/record.h"
 #include "svs/app/session.h"
+#include "svs/app/soak.h"
 #include "svs/app/weather_command.h"
 #include "svs/app/scenario_commands.h"
 #include "svs/app/prep.h"
@@ -114,6 +116,7 @@ int main(int argc, char** argv) {
   svs::app::add_replay_command(app);
   svs::app::add_sim_command(app);
   svs::app::add_bench_command(app);
+  svs::app::add_soak_command(app);
 
   CLI11_PARSE(app, argc, argv);
 

@@ -1,5 +1,5 @@
 # The program's own logic: the configuration file and the interactive controls (no GL).
-svs_add_test(test_app SOURCES test_config.cpp test_interactive.cpp
+svs_add_test(test_app SOURCES test_config.cpp test_interactive.cpp test_soak.cpp
   LIBS svs::app svs::display LABELS app)
 
 # The frame step through real GL (headless EGL) on a real DEM.
@@ -44,3 +44,9 @@ add_test(NAME Svs.PrepRebuildsBadTilesAndTileErrorsGoToStderr
 set_tests_properties(Svs.SizeCapsRefuseTheirInputInOneLine Svs.PrepRebuildsBadTilesAndTileErrorsGoToStderr
   PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# svs soak, a short run: real RSS, descriptors and frame times, and each
+# injected fault kind (pause, garbage, jump, NaN, off the DEM) in the counters.
+add_test(NAME Svs.SoakReportsRealFiguresAndEveryInjectedFault
+  COMMAND ${CMAKE_COMMAND} -DSVS=$<TARGET_FILE:svs> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/soak
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_soak.cmake)
+set_tests_properties(Svs.SoakReportsRealFiguresAndEveryInjectedFault PROPERTIES LABELS "cli;gl" TIMEOUT 300)
