@@ -71,8 +71,8 @@ int command_prep(const PrepArgs& args) {
     return stopped_exit_status();
   }
   if (summary->up_to_date) {
-    std::printf("prep: %s is up to date (%zu tiles, %zu bytes); nothing to do\n", args.output.c_str(), summary->tiles,
-                summary->bytes);
+    std::printf("prep: %s is up to date (%zu tiles, %zu bytes, every tile read back in %.2f s); nothing to do\n",
+                args.output.c_str(), summary->tiles, summary->bytes, summary->seconds);
     return 0;
   }
   std::printf("prep: %zu tiles in %d levels, %zu bytes from %zu input bytes, %zu voids filled, %.2f s -> %s\n",

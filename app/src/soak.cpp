@@ -25,6 +25,7 @@
 #include <thread>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
 
 #include "svs/app/bench.h"
 #include "svs/app/frame_loop.h"
@@ -314,6 +315,7 @@ int fail(const std::string& message) {
 
 int command_soak(const SoakOptions& options) {
   install_stop_handlers();  // first: a signal during start-up still ends the soak with its report
+  spdlog::set_level(spdlog::level::warn);  // as run and bench: the reports are the output
   if (!(options.minutes > 0.0) || options.minutes > 7 * 24 * 60.0) return fail("--minutes must be within (0, 10080]");
   auto loaded = sim::load_scenario(find_scenario(options.scenario));
   if (!loaded) return fail(loaded.error().message);
