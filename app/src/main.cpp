@@ -6,11 +6,14 @@
 //   svs gallery [options]   one PNG per rendering method (docs/rendering.md)
 //   svs config [options]    print the effective configuration as TOML
 //   svs bench [SCENARIO...] real-time frame-budget benchmark (docs/bench.md)
+//   svs soak --minutes N    the display with a live, faulty datalink for a long run (docs/soak.md)
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "svs/app/bench.h"
@@ -18,6 +21,7 @@
 #include "svs/app/monitor.h"
 #include "svs/app/record.h"
 #include "svs/app/session.h"
+#include "svs/app/soak.h"
 #include "svs/app/weather_command.h"
 #include "svs/app/scenario_commands.h"
 #include "svs/app/prep.h"
@@ -79,6 +83,10 @@ bool build_config(const CommonOptions& o, svs::app::Config& cfg, CLI::App* cmd) 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Log lines (tile errors, missed deadlines, cautions) go to stderr: stdout
+  // carries each command's own output (summaries, tables, TOML) only.
+  spdlog::set_default_logger(
+      std::make_shared<spdlog::logger>("", std::make_shared<spdlog::sinks::stderr_color_sink_mt>()));
   CLI::App app{"SVS — synthetic vision display. Without a command: the built-in demo "
                "(scripted flight over procedural terrain, frames + timing in svs-out/)."};
   app.require_subcommand(0, 1);
@@ -114,6 +122,7 @@ int main(int argc, char** argv) {
   svs::app::add_replay_command(app);
   svs::app::add_sim_command(app);
   svs::app::add_bench_command(app);
+  svs::app::add_soak_command(app);
 
   CLI11_PARSE(app, argc, argv);
 

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "svs/app/stop_signal.h"
 #include "svs/terrain/prep.h"
 
 namespace svs::app {
@@ -24,6 +25,8 @@ CLI::App* add_prep_command(CLI::App& app, PrepArgs& args) {
   cmd->add_option("--memory-cap-mb", args.memory_cap_mb,
                   "refuse a region whose estimated peak memory exceeds this (default: 3/4 of physical memory)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
+  cmd->add_flag("--assume-latlon", args.assume_latlon,
+                "take a GeoTIFF without GeoKeys as geographic lat/lon degrees (refused otherwise)");
   return cmd;
 }
 
@@ -42,19 +45,39 @@ void draw_bar(const char* stage, std::size_t done, std::size_t total) {
 }  // namespace
 
 int command_prep(const PrepArgs& args) {
+  install_stop_handlers();  // first: a signal during the read still ends prep cleanly
   terrain::PrepOptions options;
   options.threads = args.threads;
   options.force = args.force;
   if (args.memory_cap_mb > 0) options.memory_cap_bytes = args.memory_cap_mb << 20;
+  options.read.assume_latlon = args.assume_latlon;
+  options.cancelled = [] { return stop_requested() != 0; };
   if (!args.quiet && ::isatty(STDERR_FILENO)) options.progress = draw_bar;
+  if (!args.quiet) {
+    std::printf("prep: %zu input%s -> %s\n", args.inputs.size(), args.inputs.size() == 1 ? "" : "s", args.output.c_str());
+    std::fflush(stdout);
+  }
   auto summary = terrain::prep_terrain(args.inputs, args.output, options);
   if (!summary) {
     std::fprintf(stderr, "svs: error: %s\n", summary.error().message.c_str());
     return 1;
   }
+  if (summary->bad_tiles > 0) {
+    std::fprintf(stderr, "prep: %s had %zu bad tiles (the first: %s): rebuilding it\n", args.output.c_str(),
+                 summary->bad_tiles, summary->first_bad_tile.c_str());
+  }
+  if (summary->implausible_heights > 0) {
+    std::fprintf(stderr, "prep: warning: %zu input heights outside the plausible range were taken as voids\n",
+                 summary->implausible_heights);
+  }
+  if (summary->cancelled) {
+    std::printf("prep: stopped by %s in the %s stage after %.2f s; nothing written, %s left as it was\n",
+                stop_signal_name(), summary->stage.c_str(), summary->seconds, args.output.c_str());
+    return stopped_exit_status();
+  }
   if (summary->up_to_date) {
-    std::printf("prep: %s is up to date (%zu tiles, %zu bytes); nothing to do\n", args.output.c_str(), summary->tiles,
-                summary->bytes);
+    std::printf("prep: %s is up to date (%zu tiles, %zu bytes, every tile read back in %.2f s); nothing to do\n",
+                args.output.c_str(), summary->tiles, summary->bytes, summary->seconds);
     return 0;
   }
   std::printf("prep: %zu tiles in %d levels, %zu bytes from %zu input bytes, %zu voids filled, %.2f s -> %s\n",
@@ -67,7 +90,8 @@ int command_prep(const PrepArgs& args) {
   std::printf("); estimated peak memory %.1f MiB (cap %.1f MiB)\n",
               static_cast<double>(summary->estimated_peak_bytes) / (1024.0 * 1024.0),
               static_cast<double>(options.memory_cap_bytes) / (1024.0 * 1024.0));
-  return 0;
+  // A signal after the file was renamed into place: the pyramid is complete, the exit still says why.
+  return stopped_exit_status();
 }
 
 }  // namespace svs::app

@@ -38,13 +38,21 @@ double metres_per_deg_lon(double lat_rad) {
   return std::max(1.0, 111412.84 * std::cos(lat_rad) - 93.5 * std::cos(3.0 * lat_rad));
 }
 
+bool cancel_requested(const PrepOptions& options) { return options.cancelled && options.cancelled(); }
+
 // Runs fn(i) for i in [0, n) on `threads` workers; reports progress from the
-// calling thread.
+// calling thread. Returns false when options.cancelled stopped it (the items
+// not yet started are left undone).
 template <typename Fn>
-void parallel_for(std::size_t n, int threads, const char* stage, const PrepOptions& options, Fn&& fn) {
+bool parallel_for(std::size_t n, int threads, const char* stage, const PrepOptions& options, Fn&& fn) {
   std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> cancelled{false};
   const auto worker = [&] {
     for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+      if (cancelled.load() || cancel_requested(options)) {
+        cancelled = true;
+        break;
+      }
       fn(i);
       done.fetch_add(1);
     }
@@ -57,13 +65,15 @@ void parallel_for(std::size_t n, int threads, const char* stage, const PrepOptio
   } else {
     // The caller's thread reports while the pool works (plus one worker of its own when alone).
     if (extra == 0) pool.emplace_back(worker);
-    while (done.load() < n) {
+    while (done.load() < n && !cancelled.load()) {
       options.progress(stage, done.load(), n);
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   }
   for (auto& t : pool) t.join();
+  if (cancelled.load()) return false;
   if (options.progress) options.progress(stage, n, n);
+  return true;
 }
 
 struct Mosaic {
@@ -82,7 +92,7 @@ std::vector<std::uint8_t> horizon_map(const Mosaic& m, const PrepOptions& option
   std::vector<std::uint8_t> out(static_cast<std::size_t>(w) * static_cast<std::size_t>(hgt) * kTileHorizonAzimuths);
   std::vector<int> steps;
   for (double t = 1.0; t < 1e6; t = std::max(t + 1.0, std::floor(t * 1.4))) steps.push_back(static_cast<int>(t));
-  parallel_for(static_cast<std::size_t>(hgt), threads, "horizons", options, [&](std::size_t row) {
+  const bool complete = parallel_for(static_cast<std::size_t>(hgt), threads, "horizons", options, [&](std::size_t row) {
     const int r = static_cast<int>(row);
     const double mx = m.metres_per_col[row], my = m.metres_per_row;
     for (int c = 0; c < w; ++c) {
@@ -105,6 +115,7 @@ std::vector<std::uint8_t> horizon_map(const Mosaic& m, const PrepOptions& option
       }
     }
   });
+  if (!complete) out.clear();  // cancelled
   return out;
 }
 
@@ -193,6 +204,10 @@ std::uint32_t file_fingerprint(const std::vector<std::string>& inputs, const Pre
   std::uint32_t fp = crc32_of(&kPyramidVersion, sizeof kPyramidVersion);
   const int consts[3] = {kTileSamples, kTileHorizonAzimuths, static_cast<int>(options.horizon_max_distance_m)};
   fp = crc32_of(consts, sizeof consts, fp);
+  if (options.read.assume_latlon) {  // the same bytes read another way are another pyramid
+    static constexpr char kAssumed[] = "assume_latlon";
+    fp = crc32_of(kAssumed, sizeof kAssumed, fp);
+  }
   input_bytes = 0;
   std::vector<char> buf(1 << 20);
   for (const std::string& p : inputs) {
@@ -212,6 +227,25 @@ std::uint32_t file_fingerprint(const std::vector<std::string>& inputs, const Pre
 int thread_count(const PrepOptions& options) {
   if (options.threads > 0) return options.threads;
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+PrepSummary cancelled_in(const char* stage) {
+  PrepSummary s;
+  s.cancelled = true;
+  s.stage = stage;
+  return s;
+}
+
+// The summary of a run options.cancelled stopped while building: how far it
+// got (what was counted so far, the time taken), nothing written.
+PrepSummary stopped_building(const char* stage, const PrepSummary& so_far, std::chrono::steady_clock::time_point t0) {
+  PrepSummary s = cancelled_in(stage);
+  s.bad_tiles = so_far.bad_tiles;
+  s.first_bad_tile = so_far.first_bad_tile;
+  s.implausible_heights = so_far.implausible_heights;
+  s.input_bytes = so_far.input_bytes;
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
 }
 
 // The tile-building stage's bytes for a mosaic of width x height samples: the
@@ -241,6 +275,9 @@ struct RegionResult {
   PyramidInfo info;
   std::vector<layout::IndexEntry> index;
   double max_geometric_error_m = 0.0;
+  // Set when options.cancelled stopped it: the stage it was in; nothing of the
+  // region was added (the writer's destructor removes the temporary file).
+  std::optional<const char*> cancelled_stage;
 };
 
 // Writes header, tile blobs region by region, index, region table; renames into place.
@@ -271,7 +308,9 @@ class PyramidWriter {
   Result<RegionResult> append_region(const DemGrid& dem, const std::string& sources, const PrepOptions& options,
                                      int threads);
 
-  Status finish(std::uint32_t fingerprint);
+  // True once renamed into place; false when options.cancelled asked to stop
+  // before the rename (the temporary removed).
+  Result<bool> finish(std::uint32_t fingerprint, const PrepOptions& options);
 
   std::size_t tiles() const { return index_.size(); }
   const std::vector<PyramidInfo>& regions() const { return regions_; }
@@ -319,6 +358,11 @@ Result<RegionResult> PyramidWriter::append_region(const DemGrid& dem, const std:
         std::abs(dem.lon_step_deg()) * metres_per_deg_lon(dem.row_lat_deg(r) * std::numbers::pi / 180.0);
   }
   const std::vector<std::uint8_t> horizons = horizon_map(m, options, threads);
+  const auto cancelled = [&](const char* stage) {
+    result.cancelled_stage = stage;
+    return std::move(result);
+  };
+  if (horizons.empty()) return cancelled("horizons");
 
   std::vector<TileKey> keys;
   for (int l = 0; l <= info.max_level; ++l) {
@@ -327,8 +371,10 @@ Result<RegionResult> PyramidWriter::append_region(const DemGrid& dem, const std:
     }
   }
   std::vector<TerrainTile> tiles(keys.size());
-  parallel_for(keys.size(), threads, "tiles", options,
-               [&](std::size_t i) { tiles[i] = make_tile(m, info, horizons, keys[i]); });
+  if (!parallel_for(keys.size(), threads, "tiles", options,
+                    [&](std::size_t i) { tiles[i] = make_tile(m, info, horizons, keys[i]); })) {
+    return cancelled("tiles");
+  }
 
   // Monotone errors, finest level first: a parent never claims less error than a child.
   std::vector<std::size_t> level_base(static_cast<std::size_t>(info.max_level) + 2, 0);
@@ -350,7 +396,7 @@ Result<RegionResult> PyramidWriter::append_region(const DemGrid& dem, const std:
   std::vector<std::vector<std::uint8_t>> stored(tiles.size());
   std::vector<std::uint32_t> raw_sizes(tiles.size());
   std::atomic<bool> compressed_all{true};
-  parallel_for(tiles.size(), threads, "compress", options, [&](std::size_t i) {
+  const bool compressed = parallel_for(tiles.size(), threads, "compress", options, [&](std::size_t i) {
     const std::vector<std::uint8_t> raw = encode_tile(tiles[i]);
     raw_sizes[i] = static_cast<std::uint32_t>(raw.size());
     uLongf len = compressBound(static_cast<uLong>(raw.size()));
@@ -360,10 +406,12 @@ Result<RegionResult> PyramidWriter::append_region(const DemGrid& dem, const std:
     }
     stored[i].resize(len);
   });
+  if (!compressed) return cancelled("compress");
   if (!compressed_all) return make_error(ErrorCode::kIo, "prep: deflate failed for " + dem.source);
 
   result.index.resize(tiles.size());
   for (std::size_t i = 0; i < tiles.size(); ++i) {
+    if (i % 64 == 0 && cancel_requested(options)) return cancelled("write");
     if (std::fwrite(stored[i].data(), 1, stored[i].size(), f_) != stored[i].size()) return write_failed();
     layout::IndexEntry& e = result.index[i];
     e.level = static_cast<std::uint8_t>(tiles[i].key.level);
@@ -386,7 +434,7 @@ Result<RegionResult> PyramidWriter::append_region(const DemGrid& dem, const std:
   return result;
 }
 
-Status PyramidWriter::finish(std::uint32_t fingerprint) {
+Result<bool> PyramidWriter::finish(std::uint32_t fingerprint, const PrepOptions& options) {
   if (regions_.empty()) return make_error(ErrorCode::kRange, "prep: no region to write");
   const std::uint32_t index_crc = crc32_of(index_.data(), index_.size() * sizeof(layout::IndexEntry));
   std::vector<layout::RegionEntry> table(regions_.size());
@@ -439,6 +487,10 @@ Status PyramidWriter::finish(std::uint32_t fingerprint) {
   ok = (std::fclose(f_) == 0) && ok;
   f_ = nullptr;
   std::error_code ec;
+  if (ok && cancel_requested(options)) {
+    std::filesystem::remove(tmp_, ec);
+    return false;
+  }
   if (!ok) {
     std::filesystem::remove(tmp_, ec);
     return write_failed();
@@ -448,7 +500,7 @@ Status PyramidWriter::finish(std::uint32_t fingerprint) {
     std::filesystem::remove(tmp_, ec);
     return make_error(ErrorCode::kIo, "prep: cannot move the pyramid to " + output_ + ": " + ec.message());
   }
-  return {};
+  return true;
 }
 
 // Where one input lies, and its lattice: enough to group inputs without holding them.
@@ -525,27 +577,33 @@ RegionPlan plan_region(const std::vector<InputExtent>& extents, const std::vecto
   return plan;
 }
 
-// Appends one region and adds it to the summary.
-Status add_region(PyramidWriter& writer, const DemGrid& dem, const std::string& sources, const PrepOptions& options,
-                  int threads, PrepSummary& summary) {
+// Appends one region and adds it to the summary. The value: the stage
+// options.cancelled stopped it in, or none when the region was appended.
+Result<std::optional<const char*>> add_region(PyramidWriter& writer, const DemGrid& dem, const std::string& sources,
+                                              const PrepOptions& options, int threads, PrepSummary& summary) {
   auto r = writer.append_region(dem, sources, options, threads);
   if (!r) return r.error();
+  summary.implausible_heights += dem.implausible_count;
+  if (r->cancelled_stage) return r->cancelled_stage;
   summary.levels = std::max(summary.levels, r->info.max_level + 1);
   summary.void_count += dem.void_count;
   summary.max_geometric_error_m = std::max(summary.max_geometric_error_m, r->max_geometric_error_m);
   summary.region_sources.push_back(r->info.sources);
-  return {};
+  return std::optional<const char*>{};
 }
 
 // Index, region table, header, rename; then the file's totals into the summary.
-Status finish_pyramid(PyramidWriter& writer, std::uint32_t fingerprint, const std::string& output,
-                      std::chrono::steady_clock::time_point t0, PrepSummary& summary) {
-  if (auto s = writer.finish(fingerprint); !s) return s;
+// False: options.cancelled stopped it before the rename (nothing written).
+Result<bool> finish_pyramid(PyramidWriter& writer, std::uint32_t fingerprint, const std::string& output,
+                            const PrepOptions& options, std::chrono::steady_clock::time_point t0,
+                            PrepSummary& summary) {
+  auto renamed = writer.finish(fingerprint, options);
+  if (!renamed || !*renamed) return renamed;
   summary.tiles = writer.tiles();
   std::error_code ec;
   summary.bytes = static_cast<std::size_t>(std::filesystem::file_size(output, ec));
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {};
+  return true;
 }
 
 std::string gib(std::size_t bytes) {
@@ -555,6 +613,17 @@ std::string gib(std::size_t bytes) {
 }
 
 }  // namespace
+
+PyramidCheck verify_pyramid_tiles(const Pyramid& pyramid) {
+  PyramidCheck check;
+  for (const TileIndexEntry& e : pyramid.index()) {
+    ++check.tiles;
+    if (auto tile = pyramid.read_tile(e); !tile) {
+      if (check.bad_tiles++ == 0) check.first_error = tile.error().message;
+    }
+  }
+  return check;
+}
 
 std::size_t default_prep_memory_cap_bytes() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
@@ -583,9 +652,13 @@ Result<PrepSummary> build_pyramid(const std::vector<const DemGrid*>& regions, co
   PyramidWriter writer(output);
   if (auto s = writer.open(); !s) return s.error();
   for (const DemGrid* dem : regions) {
-    if (auto s = add_region(writer, *dem, dem->source, options, threads, summary); !s) return s.error();
+    auto added = add_region(writer, *dem, dem->source, options, threads, summary);
+    if (!added) return added.error();
+    if (*added) return stopped_building(**added, summary, t0);
   }
-  if (auto s = finish_pyramid(writer, fingerprint, output, t0, summary); !s) return s.error();
+  auto renamed = finish_pyramid(writer, fingerprint, output, options, t0, summary);
+  if (!renamed) return renamed.error();
+  if (!*renamed) return stopped_building("write", summary, t0);
   return summary;
 }
 
@@ -599,9 +672,16 @@ Result<PrepSummary> prep_terrain(const std::vector<std::string>& inputs, const s
   }
   std::size_t input_bytes = 0;
   const std::uint32_t fp = file_fingerprint(inputs, options, input_bytes);
+  std::size_t bad_tiles = 0;
+  std::string first_bad_tile;
   if (!options.force) {
     auto existing = Pyramid::open(output);
-    if (existing && existing->info().input_fingerprint == fp) {
+    // Up to date only when every tile still reads back: a damaged file is rebuilt.
+    const PyramidCheck check =
+        existing && existing->info().input_fingerprint == fp ? verify_pyramid_tiles(*existing) : PyramidCheck{};
+    bad_tiles = check.bad_tiles;
+    first_bad_tile = check.first_error;
+    if (existing && existing->info().input_fingerprint == fp && check.bad_tiles == 0) {
       PrepSummary s;
       s.up_to_date = true;
       s.tiles = existing->index().size();
@@ -617,19 +697,31 @@ Result<PrepSummary> prep_terrain(const std::vector<std::string>& inputs, const s
       return s;
     }
   }
+  // A stop while reading: how far it got (nothing written yet).
+  const auto stopped_reading = [&] {
+    PrepSummary s = cancelled_in("read");
+    s.input_bytes = input_bytes;
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s;
+  };
   const int threads = thread_count(options);
   // Pass 1: each input's extent (one grid in memory at a time; a single input is kept).
   std::vector<InputExtent> extents;
   std::optional<DemGrid> only;
   for (const std::string& p : inputs) {
-    auto g = read_dem(p);
+    if (cancel_requested(options)) return stopped_reading();
+    auto g = read_dem(p, options.read);
     if (!g) return g.error();
     extents.push_back({p, g->width, g->height, g->lat_north_deg, g->lat_south_deg, g->lon_west_deg, g->lon_east_deg,
                        std::abs(g->lat_step_deg()), std::abs(g->lon_step_deg())});
     if (inputs.size() == 1) only = std::move(*g);
   }
+  if (cancel_requested(options)) return stopped_reading();
   std::vector<RegionPlan> plans;
   PrepSummary summary;
+  summary.bad_tiles = bad_tiles;
+  summary.first_bad_tile = first_bad_tile;
+  summary.input_bytes = input_bytes;
   for (const auto& members : group_regions(extents)) {
     plans.push_back(plan_region(extents, members, threads));
     summary.estimated_peak_bytes = std::max(summary.estimated_peak_bytes, plans.back().peak_bytes);
@@ -647,16 +739,20 @@ Result<PrepSummary> prep_terrain(const std::vector<std::string>& inputs, const s
   PyramidWriter writer(output);
   if (auto s = writer.open(); !s) return s.error();
   for (const RegionPlan& plan : plans) {
+    if (!only && cancel_requested(options)) return stopped_reading();
     Result<DemGrid> dem = only ? Result<DemGrid>(std::move(*only)) : [&] {
       std::vector<std::string> paths;
       for (const std::size_t i : plan.inputs) paths.push_back(extents[i].path);
-      return read_dem_mosaic(paths);
+      return read_dem_mosaic(paths, options.read);
     }();
     if (!dem) return dem.error();
-    if (auto s = add_region(writer, *dem, plan.names, options, threads, summary); !s) return s.error();
+    auto added = add_region(writer, *dem, plan.names, options, threads, summary);
+    if (!added) return added.error();
+    if (*added) return stopped_building(**added, summary, t0);
   }
-  summary.input_bytes = input_bytes;
-  if (auto s = finish_pyramid(writer, fp, output, t0, summary); !s) return s.error();
+  auto renamed = finish_pyramid(writer, fp, output, options, t0, summary);
+  if (!renamed) return renamed.error();
+  if (!*renamed) return stopped_building("write", summary, t0);
   return summary;
 }
 

@@ -1,5 +1,5 @@
 # The program's own logic: the configuration file and the interactive controls (no GL).
-svs_add_test(test_app SOURCES test_config.cpp test_interactive.cpp
+svs_add_test(test_app SOURCES test_config.cpp test_interactive.cpp test_soak.cpp
   LIBS svs::app svs::display LABELS app)
 
 # The frame step through real GL (headless EGL) on a real DEM.
@@ -32,3 +32,29 @@ svs_add_test(test_terrain_commands SOURCES test_terrain_commands.cpp
 target_compile_definitions(test_terrain_commands PRIVATE SVS_PROGRAM="$<TARGET_FILE:svs>")
 target_include_directories(test_terrain_commands PRIVATE ${CMAKE_SOURCE_DIR}/tests/terrain)
 add_dependencies(test_terrain_commands svs)
+
+# SIGTERM ends svs prep cleanly: the summary of how far it got, no pyramid and
+# no temporary file left, exit 143 (77: no shared data here).
+add_test(NAME Svs.PrepStoppedBySigtermLeavesNothingBehind
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_stop_signal.sh $<TARGET_FILE:svs> ${svs_signal_dir}/prep TERM
+          prep ${SVS_SHARED_DATA_DIR}/dem/N22W160.hgt)
+set_tests_properties(Svs.PrepStoppedBySigtermLeavesNothingBehind PROPERTIES LABELS cli TIMEOUT 180 SKIP_RETURN_CODE 77)
+
+# Input sanity (issue 17): the documented size caps refuse their input in one
+# line; a pyramid with bad tiles is rebuilt, not "up to date"; tile errors go
+# to stderr.
+add_test(NAME Svs.SizeCapsRefuseTheirInputInOneLine
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_input_limits.sh $<TARGET_FILE:svs> ${CMAKE_CURRENT_BINARY_DIR}/limits
+          ${CMAKE_SOURCE_DIR}/sim/scenarios/default.toml)
+add_test(NAME Svs.PrepRebuildsBadTilesAndTileErrorsGoToStderr
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_tiles.sh $<TARGET_FILE:svs> ${CMAKE_CURRENT_BINARY_DIR}/bad-tiles
+          ${SVS_SHARED_DATA_DIR}/dem/N22W160.hgt)
+set_tests_properties(Svs.SizeCapsRefuseTheirInputInOneLine Svs.PrepRebuildsBadTilesAndTileErrorsGoToStderr
+  PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# svs soak, a short run: real RSS, descriptors and frame times, and each
+# injected fault kind (pause, garbage, jump, NaN, off the DEM) in the counters.
+add_test(NAME Svs.SoakReportsRealFiguresAndEveryInjectedFault
+  COMMAND ${CMAKE_COMMAND} -DSVS=$<TARGET_FILE:svs> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/soak
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_soak.cmake)
+set_tests_properties(Svs.SoakReportsRealFiguresAndEveryInjectedFault PROPERTIES LABELS "cli;gl" TIMEOUT 300)
