@@ -84,9 +84,11 @@ void FrameLoop::keep_mesh_around_eye() {
   const glm::dvec3 eye = camera_.eye_enu();
   if (scene_.uses_pyramid(cfg_) || glm::length(glm::dvec2(eye - mesh_centre_)) <= cfg_.terrain.radius_m / 2.0) {
     state_.outside_terrain = false;
+    failed_remesh_at_.reset();  // back inside: a later excursion to the same place tries (and annunciates) again
     return;
   }
   if (failed_remesh_at_ && glm::length(glm::dvec2(eye - *failed_remesh_at_)) <= cfg_.terrain.radius_m / 4.0) {
+    state_.outside_terrain = true;  // TERRAIN UNAVAILABLE stays up while the aircraft stays here
     ++frames_outside_terrain_;
     return;  // still where the last try found nothing
   }

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
+#include <string>
 
 #include "svs/app/frame_loop.h"
 #include "svs/app/scene.h"
@@ -52,37 +54,88 @@ datalink::StateSnapshot at(datalink::StateStore& store, double lat, double lon) 
   return store.snapshot(now);
 }
 
+// A frame loop over Kauai's DEM, flown by position: the rig, its camera and
+// the loop that steps it.
+struct Flight {
+  std::unique_ptr<Rig> rig;
+  display::Camera camera;
+  FrameLoop loop;
+  datalink::StateStore store;
+
+  explicit Flight(std::unique_ptr<Rig> r)
+      : rig(std::move(r)),
+        camera(make_camera(rig->scene, rig->cfg)),
+        loop(rig->scene, rig->cfg, *rig->session.renderer, rig->font, camera, {.degrade = false}) {}
+  Result<FrameOutcome> step(double lat, double lon) { return loop.step(at(store, lat, lon)); }
+};
+
+// Starts over 22.10 N 159.60 W; null when headless EGL or the DEM failed to open.
+std::unique_ptr<Flight> fly_over_kauai() {
+  auto rig = open_rig(test::shared_file("dem/N22W160.hgt"), 22.10, -159.60);
+  if (!rig) return nullptr;
+  return std::make_unique<Flight>(std::move(rig));
+}
+
 }  // namespace
 
 TEST(FrameLoop, PositionOffTheDemIsAnnunciatedAndTheMeshReturnsWithTheAircraft) {
   SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
-  auto rig = open_rig(test::shared_file("dem/N22W160.hgt"), 22.10, -159.60);
-  ASSERT_NE(rig, nullptr) << "headless EGL or the Kauai DEM failed to open";
-  display::Camera camera = make_camera(rig->scene, rig->cfg);
-  FrameLoop loop(rig->scene, rig->cfg, *rig->session.renderer, rig->font, camera, {.degrade = false});
-  datalink::StateStore store;
+  auto flight = fly_over_kauai();
+  ASSERT_NE(flight, nullptr) << "headless EGL or the Kauai DEM failed to open";
+  FrameLoop& loop = flight->loop;
 
-  auto over_kauai = loop.step(at(store, 22.10, -159.60));
+  auto over_kauai = flight->step(22.10, -159.60);
   ASSERT_TRUE(over_kauai.ok());
   EXPECT_TRUE(over_kauai->terrain_drawn);
   EXPECT_FALSE(over_kauai->inputs.pfd.terrain_unavailable);
 
   // 1000 km east of the tile: no DEM anywhere near. The step succeeds and says so.
-  auto far_away = loop.step(at(store, 22.10, -149.90));
+  auto far_away = flight->step(22.10, -149.90);
   ASSERT_TRUE(far_away.ok()) << far_away.error().message;
   EXPECT_TRUE(far_away->terrain_drawn);  // position and attitude are good: the view stays up
   EXPECT_TRUE(far_away->inputs.pfd.terrain_unavailable);
   EXPECT_GE(loop.frames_outside_terrain(), 1u);
   const std::size_t remeshes_away = loop.remeshes();
-  auto still_away = loop.step(at(store, 22.10, -149.90));
+  auto still_away = flight->step(22.10, -149.90);
   ASSERT_TRUE(still_away.ok());
   EXPECT_TRUE(still_away->inputs.pfd.terrain_unavailable);
 
   // Back over the DEM (not where the last mesh was): re-meshed, annunciation gone.
-  auto back = loop.step(at(store, 22.05, -159.40));
+  auto back = flight->step(22.05, -159.40);
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_FALSE(back->inputs.pfd.terrain_unavailable);
   EXPECT_EQ(loop.remeshes(), remeshes_away + 1);
+}
+
+// The soak's finding (docs/soak.md): off the DEM, back inside the old mesh's
+// window (no re-mesh needed), then off to the same place again. The second
+// excursion must be annunciated like the first, not only counted.
+TEST(FrameLoop, SecondExcursionOffTheDemToTheSamePlaceIsAnnunciatedAgain) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  auto flight = fly_over_kauai();
+  ASSERT_NE(flight, nullptr) << "headless EGL or the Kauai DEM failed to open";
+  // One frame at lat/lon: whether it showed TERRAIN UNAVAILABLE (a failed step fails the test).
+  const auto unavailable_at = [&](double lat, double lon) {
+    auto frame = flight->step(lat, lon);
+    EXPECT_TRUE(frame.ok()) << (frame.ok() ? std::string() : frame.error().message);
+    return frame.ok() && frame->inputs.pfd.terrain_unavailable;
+  };
+
+  EXPECT_FALSE(unavailable_at(22.10, -159.60));
+  const std::size_t remeshes_before = flight->loop.remeshes();
+  EXPECT_TRUE(unavailable_at(22.10, -149.90));  // 1000 km east: the re-mesh finds no DEM
+  const std::size_t outside_first = flight->loop.frames_outside_terrain();
+  EXPECT_GE(outside_first, 1u);
+
+  // Back where the mesh still is: no re-mesh, the annunciation gone.
+  EXPECT_FALSE(unavailable_at(22.10, -159.60));
+  EXPECT_EQ(flight->loop.remeshes(), remeshes_before);
+
+  // Off to the same place again: annunciated again (not only counted), and it stays up.
+  EXPECT_TRUE(unavailable_at(22.10, -149.90)) << "the second excursion was counted but not annunciated";
+  EXPECT_GT(flight->loop.frames_outside_terrain(), outside_first);
+  EXPECT_TRUE(unavailable_at(22.10, -149.90));
+  EXPECT_EQ(flight->loop.remeshes(), remeshes_before);
 }
 
 TEST(FrameLoop, InvalidPositionRemovesTheTerrainWithoutEndingTheLoop) {
