@@ -70,6 +70,7 @@ Status FrameLoop::warm_up(bool with_overlay, bool profiled_too) {
     if (profiled && !profiled_too) break;
     auto warm = renderer_.render(view(with_overlay ? &overlay : nullptr, true, profiled));
     if (!warm) return warm.error();
+    tile_failures_ += warm->tile_failures;  // the pager may report them here already
     renderer_.finish();
   }
   return {};

@@ -154,8 +154,12 @@ TEST(InteractiveWindow, SyntheticKeysToggleAMethodStepDeclutterSaveAndQuit) {
   const std::string window_id = std::to_string(window);
   auto press = [&](const char* k) { return std::system(("xdotool key --window " + window_id + " " + k + " 2>/dev/null").c_str()); };
 
+  const display::Image first = frame_when(window, [](const display::Image& i) { return mean_brightness(i) > 20.0; }, 30s);
+  ASSERT_GT(mean_brightness(first), 20.0) << "no frame on screen";
+  // The terrain coverage of a frame annunciates from the next (TERRAIN PARTIAL
+  // here, the sea beyond the built-in terrain): a few frames later the view is still.
+  std::this_thread::sleep_for(1500ms);
   const display::Image start = frame_when(window, [](const display::Image& i) { return mean_brightness(i) > 20.0; }, 30s);
-  ASSERT_GT(mean_brightness(start), 20.0) << "no frame on screen";
   const display::Image settled = frame_when(window, [&](const display::Image& i) { return same(i, start); });
   ASSERT_TRUE(same(settled, start)) << "the held view is not still";
 
