@@ -3,7 +3,8 @@
 # it was built (a disk error, a bad copy) is not "up to date": prep reads every
 # tile back, reports the bad ones and rebuilds. The display drawing the damaged
 # pyramid reports each unusable tile on stderr, never on stdout, and still
-# writes its frame.
+# writes its frame; svs render then fails with the count (issue 15: exit 1,
+# "svs: error: N terrain tiles of pyramid ... failed to load" on stderr).
 set -u
 svs=$1 out=$2 hgt=$3
 [ -f "$hgt" ] || { echo "skipped: $hgt not there (../shared/data, see SOURCES.md)"; [ "${CI:-}" = true ] && exit 1; exit 77; }
@@ -27,8 +28,10 @@ grep -q "is up to date" "$out/prep3.txt" || { echo "FAIL: the rebuilt pyramid is
 "$svs" render --pyramid "$out/damaged.svsp" --lat 22.10 --lon -159.60 --alt-ft 6000 --heading 90 --pitch -5 \
   --size 160x120 -o "$out/damaged.png" >"$out/render.stdout" 2>"$out/render.stderr"
 rc=$?
-[ "$rc" -eq 0 ] || { echo "FAIL: render of the damaged pyramid: exit $rc"; cat "$out/render.stderr"; exit 1; }
+[ "$rc" -eq 1 ] || { echo "FAIL: render of the damaged pyramid: exit $rc, not 1"; cat "$out/render.stderr"; exit 1; }
 [ -s "$out/damaged.png" ] || { echo "FAIL: no frame written"; exit 1; }
+grep -q "^svs: error: [1-9][0-9]* terrain tiles\{0,1\} of pyramid .* failed to load" "$out/render.stderr" ||
+  { echo "FAIL: no count of the failed tiles on stderr:"; cat "$out/render.stderr"; exit 1; }
 grep -q "terrain tile L0/x0/y0 unusable" "$out/render.stderr" || { echo "FAIL: the bad root tile is not reported on stderr:"; cat "$out/render.stderr"; exit 1; }
 if grep -q "unusable" "$out/render.stdout"; then echo "FAIL: tile errors on stdout"; exit 1; fi
-echo "ok: bad tiles reported and rebuilt; tile errors on stderr only"
+echo "ok: bad tiles reported and rebuilt; tile errors on stderr only, render fails with the count"
