@@ -61,7 +61,13 @@ TEST(PrepRegions, FarApartDemsBecomeRegionsWithinTheMemoryEstimate) {
   EXPECT_GT(s.estimated_peak_bytes, 0u);
   EXPECT_LT(s.estimated_peak_bytes, std::size_t{512} << 20);
   // The estimate is an upper bound on what prep used (plus the test process's own few tens of MB).
+  // Not under AddressSanitizer: its shadow memory and quarantine multiply the RSS
+  // (645 MiB for the same prep in the debug-asan preset); the release preset checks it.
+#if defined(__SANITIZE_ADDRESS__)
+  std::printf("under AddressSanitizer: the peak-RSS bound is checked by the release preset only\n");
+#else
   EXPECT_LT(built->peak_rss_bytes, s.estimated_peak_bytes + (std::size_t{128} << 20));
+#endif
   std::printf("prep of %s + %s: peak RSS %.1f MiB, estimated peak %.1f MiB, %zu tiles, %zu bytes\n", kKauai, kFuji,
               static_cast<double>(built->peak_rss_bytes) / 1048576.0,
               static_cast<double>(s.estimated_peak_bytes) / 1048576.0, s.tiles, s.bytes);
