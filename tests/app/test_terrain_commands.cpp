@@ -218,7 +218,9 @@ TEST(SvsProgram, RenderAndGalleryOfACorruptPyramidFailWithTheCount) {
   const std::string summary = "terrain tile";
   const std::size_t at = r.output.rfind("svs: error: ");
   ASSERT_NE(at, std::string::npos) << r.output;
-  const std::string last = r.output.substr(at);
+  std::string last = r.output.substr(at);
+  // LeakSanitizer (the debug-asan preset) appends its suppression summary at exit, after the program's output.
+  if (const std::size_t lsan = last.find("\n-----"); lsan != std::string::npos) last = last.substr(0, lsan + 1);
   EXPECT_EQ(std::count(last.begin(), last.end(), '\n'), 1) << "one line, and the last: " << last;
   const int count = std::atoi(last.c_str() + std::string("svs: error: ").size());
   EXPECT_GE(count, 1) << last;
