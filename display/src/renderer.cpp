@@ -352,12 +352,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(Platform& platform, int width
   auto layers = GeoLayers::create();
   if (!layers) return layers.error();
   impl->layers = std::move(*layers);
-  GLint extensions = 0;
-  glGetIntegerv(GL_NUM_EXTENSIONS, &extensions);
-  for (GLint i = 0; i < extensions; ++i) {
-    const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
-    if (e != nullptr && std::string_view(e) == "GL_EXT_disjoint_timer_query") impl->timer_queries = true;
-  }
+  impl->timer_queries = gl::has_extension("GL_EXT_disjoint_timer_query");
   auto present = gl::build_program("fullscreen.vert", "present.frag");
   if (!present) return present.error();
   impl->present_program = std::move(*present);

@@ -26,7 +26,10 @@ double gaussian_radius_m(double lat_deg) {
 
 }  // namespace
 
-double SeaSurface::dip_sine() const { return std::sqrt(height_m * (2.0 * radius_m + height_m)) / (radius_m + height_m); }
+double SeaSurface::dip_sine_squared() const {
+  const double rh = radius_m + height_m;
+  return height_m * (2.0 * radius_m + height_m) / (rh * rh);
+}
 
 SeaSurface sea_surface(const Camera& camera, bool on) {
   SeaSurface sea;
@@ -57,11 +60,10 @@ SeaSurface sea_surface(const Camera& camera, bool on) {
 
 void set_sea_uniforms(GLuint program, const SeaSurface& sea) {
   const auto loc = [&](const char* name) { return glGetUniformLocation(program, name); };
-  const double rh = sea.radius_m + sea.height_m;
   glUniform1i(loc("u_sea_on"), sea.on ? 1 : 0);
   glUniform3fv(loc("u_sea_up"), 1, glm::value_ptr(sea.up));
-  glUniform1f(loc("u_sea_centre_distance_m"), static_cast<float>(rh));
-  glUniform1f(loc("u_sea_dip_s"), static_cast<float>(sea.height_m * (2.0 * sea.radius_m + sea.height_m) / (rh * rh)));
+  glUniform1f(loc("u_sea_centre_distance_m"), static_cast<float>(sea.radius_m + sea.height_m));
+  glUniform1f(loc("u_sea_dip_s"), static_cast<float>(sea.dip_sine_squared()));
   glUniform3fv(loc("u_sea_view_forward"), 1, glm::value_ptr(sea.view_forward));
   glUniform2fv(loc("u_sea_geo_eye_deg"), 1, glm::value_ptr(sea.geo_eye_deg));
   glUniformMatrix2fv(loc("u_sea_geo_per_m"), 1, GL_FALSE, glm::value_ptr(sea.geo_per_m));

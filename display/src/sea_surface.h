@@ -29,8 +29,9 @@ struct SeaSurface {
   // (the Dead Sea is at -1,400 ft), the surface is just under the aircraft.
   static constexpr double kMinEyeHeightM = 1.0;
 
-  // Sine of the horizon's dip below the eye's horizontal: sqrt(h (2R + h)) / (R + h).
-  double dip_sine() const;
+  // Squared sine of the horizon's dip below the eye's horizontal, h (2R + h) / (R + h)^2
+  // (shaders/common/sea.glsl's u_sea_dip_s).
+  double dip_sine_squared() const;
 };
 
 // The sea for this camera; on = whether it may be drawn (the terrain is).

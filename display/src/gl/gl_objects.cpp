@@ -23,16 +23,19 @@ Renderbuffer make_depth_renderbuffer(int w, int h) {
   return depth;
 }
 
-bool set_depth_convention() {
-  glClearDepthf(kDepthFar);
+bool has_extension(std::string_view name) {
   GLint count = 0;
   glGetIntegerv(GL_NUM_EXTENSIONS, &count);
-  bool found = false;
-  for (GLint i = 0; i < count && !found; ++i) {
+  for (GLint i = 0; i < count; ++i) {
     const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
-    found = e != nullptr && std::string_view(e) == "GL_EXT_clip_control";
+    if (e != nullptr && name == e) return true;
   }
-  if (!found) return false;
+  return false;
+}
+
+bool set_depth_convention() {
+  glClearDepthf(kDepthFar);
+  if (!has_extension("GL_EXT_clip_control")) return false;
   using ClipControl = void (*)(GLenum origin, GLenum depth);
   const auto clip_control = reinterpret_cast<ClipControl>(eglGetProcAddress("glClipControlEXT"));
   if (clip_control == nullptr) return false;

@@ -4,6 +4,7 @@
 #include <GLES3/gl32.h>
 
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "svs/core/result.h"
@@ -73,6 +74,9 @@ Renderbuffer make_depth_renderbuffer(int width, int height);
 // depth at the far plane. Without the extension the projection still works, at
 // a fixed-point-like precision: false is returned and the caller says so.
 bool set_depth_convention();
+
+// Whether the current context lists this GL extension.
+bool has_extension(std::string_view name);
 
 // Error naming `what` and the size unless the bound framebuffer is complete.
 Status framebuffer_complete(const char* what, int width, int height);
