@@ -10,12 +10,27 @@ target_compile_definitions(svs_test_common INTERFACE
   SVS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(svs_test_common INTERFACE GTest::gtest GTest::gtest_main svs_warnings)
 
+# One terrain cache for the suite (terrain.mesh = lod builds a DEM's pyramid
+# there on first use): each DEM is prepped once per build tree, not once per
+# test, and nothing is written under the user's ~/.cache.
+set(SVS_TEST_CACHE_DIR "${CMAKE_BINARY_DIR}/terrain-cache")
+
 # svs_add_test(name SOURCES ... LIBS ...) — one gtest binary, tests discovered by ctest.
 function(svs_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE svs_test_common ${T_LIBS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "SVS_CACHE_DIR=${SVS_TEST_CACHE_DIR}")
+endfunction()
+
+# The same cache for the script tests (add_test) of the calling folder: call
+# at the end of a tests/ CMakeLists that has them.
+function(svs_script_tests_use_cache)
+  get_property(script_tests DIRECTORY PROPERTY TESTS)
+  if(script_tests)
+    set_property(TEST ${script_tests} APPEND PROPERTY ENVIRONMENT "SVS_CACHE_DIR=${SVS_TEST_CACHE_DIR}")
+  endif()
 endfunction()
 
 add_subdirectory(terrain)
@@ -28,3 +43,4 @@ add_subdirectory(display)
 add_subdirectory(app)
 add_subdirectory(replay)
 add_subdirectory(bench)
+

@@ -102,16 +102,8 @@ Result<BenchRun> bench_one(const sim::Scenario& sc, const display::RenderProfile
   cfg.render = profile.settings;
   BenchRun run;
   run.terrain = "grid";
-  terrain::DemGrid ground;  // the simulator's terrain under a paged one (radio altitude)
+  cfg.terrain.mesh = options.lod ? TerrainMesh::kLod : TerrainMesh::kGrid;  // a DEM's pyramid from the cache
   if (options.lod && !sc.terrain.procedural()) {
-    const std::string pyramid = (std::filesystem::path(options.out_dir) / (sc.name + ".svsp")).string();
-    terrain::PrepOptions prep;
-    auto built = terrain::prep_terrain({sc.terrain.dem}, pyramid, prep);
-    if (!built) return built.error();
-    cfg.terrain.pyramid = pyramid;
-    auto dem = terrain::read_dem(sc.terrain.dem);
-    if (!dem) return dem.error();
-    ground = std::move(*dem);
     run.terrain = "lod";
     run.tau_px = run.tau_max_px = cfg.terrain.tau_px;
   }
@@ -121,7 +113,7 @@ Result<BenchRun> bench_one(const sim::Scenario& sc, const display::RenderProfile
   display::Renderer& renderer = *(*opened)->session.renderer;
   const symbology::Font* font = &(*opened)->font;
   if (result.gl.empty()) result.gl = (*opened)->session.platform->gl_description();
-  auto simulator = scenario_simulator(sc, scene->uses_pyramid(cfg) ? ground : scene->dem);
+  auto simulator = scenario_simulator(sc, scene->dem);
   if (!simulator) return simulator.error();
   sim::Simulator& sim = **simulator;
   attach_scenario_layers(renderer, sim, sc);
@@ -548,7 +540,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_flag("--no-degrade", a->no_degrade, "do not run the degrade policy");
   cmd->add_option("--profile-every", a->profile_every, "time each pass on every Nth frame (0: never)")->check(CLI::Range(0, 1000000));
   cmd->add_option("--config", a->config_path, "display configuration (TOML) the profiles apply over");
-  cmd->add_option("--terrain", a->terrain, "a DEM scenario's terrain: lod (a pyramid built into --out, error <= tau) or grid")
+  cmd->add_option("--terrain", a->terrain, "a DEM scenario's terrain: lod (its pyramid from the terrain cache, error <= tau) or grid")
       ->check(CLI::IsMember({"lod", "grid"}));
   cmd->callback([a] { throw CLI::RuntimeError(run_bench_command(*a)); });
 }

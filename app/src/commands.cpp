@@ -55,17 +55,19 @@ int fail(const Error& e) {
 // A tool's frame drawn without terrain tiles that failed to load (corrupt,
 // CRC, unreadable) is no picture of the terrain: a one-line error, exit 1.
 // The image is still written, to show what was missing.
-int fail_on_tile_failures(const app::Config& cfg, const display::RenderStats& stats, const std::string& image) {
+int fail_on_tile_failures(const Scene& scene, const display::RenderStats& stats, const std::string& image) {
   if (stats.tile_failures == 0) return 0;
   return fail(make_error(ErrorCode::kFormat, std::to_string(stats.tile_failures) + " terrain tile" +
                                                  (stats.tile_failures == 1 ? "" : "s") + " of pyramid " +
-                                                 cfg.terrain.pyramid + " failed to load (corrupt or unreadable; "
+                                                 scene.pyramid + " failed to load (corrupt or unreadable; "
                                                  "rerun svs prep --force); " + image + " is drawn without them"));
 }
 
 // The display view with the configured layers: what render and gallery share.
 Result<std::unique_ptr<DisplayView>> open_tool(const app::Config& cfg) {
-  auto tool = open_display_view(cfg);
+  app::Config complete = cfg;
+  complete.terrain.complete_frames = true;  // a tool's frame waits for every tile it wants
+  auto tool = open_display_view(complete);
   if (!tool) return tool.error();
   if (Status s = attach_layers(*(*tool)->session.renderer, cfg); !s) return s.error();
   return tool;
@@ -133,10 +135,14 @@ int command_render(const app::Config& cfg) {
   auto stats = capture(*tool.session.renderer, view, &tool.font, cfg.symbology.declutter, cfg.render_output,
                        placed.below_terrain);
   if (!stats) return fail(stats.error());
-  if (const int rc = fail_on_tile_failures(cfg, *stats, cfg.render_output); rc != 0) return rc;
-  std::printf("svs render: %s (%lldx%lld, %zu triangles, stride %d, DEM %s)\n", cfg.render_output.c_str(),
+  if (const int rc = fail_on_tile_failures(tool.scene, *stats, cfg.render_output); rc != 0) return rc;
+  const std::string terrain = tool.scene.uses_pyramid()
+                                  ? std::to_string(stats->chunks) + " LOD chunks of " + tool.scene.pyramid
+                                  : "grid mesh at stride " + std::to_string(tool.scene.mesh.stride) + ", DEM " +
+                                        tool.scene.dem.source;
+  std::printf("svs render: %s (%lldx%lld, %zu triangles, %s)\n", cfg.render_output.c_str(),
               static_cast<long long>(cfg.view.width_px), static_cast<long long>(cfg.view.height_px),
-              stats->triangles, tool.scene.mesh.stride, tool.scene.dem.source.c_str());
+              stats->triangles, terrain.c_str());
   return 0;
 }
 
@@ -156,7 +162,7 @@ int command_gallery(const app::Config& cfg, const std::string& out_dir) {
     const display::Camera camera = make_camera(tool.scene, entry_cfg);
     auto stats = capture(*tool.session.renderer, tool_view(camera, entry.settings), nullptr, cfg.symbology.declutter, path);
     if (!stats) return fail(stats.error());
-    if (const int rc = fail_on_tile_failures(cfg, *stats, path); rc != 0) return rc;
+    if (const int rc = fail_on_tile_failures(tool.scene, *stats, path); rc != 0) return rc;
     std::printf("svs gallery: %-40s %s\n", path.c_str(), entry.description.c_str());
   }
   // The geo-spatial layer entries bring their own layers (and the valley terrain).
@@ -176,7 +182,7 @@ int command_gallery(const app::Config& cfg, const std::string& out_dir) {
     auto stats = capture(*tool.session.renderer, tool_view(camera, entry.settings, *weather), nullptr,
                          cfg.symbology.declutter, path);
     if (!stats) return fail(stats.error());
-    if (const int rc = fail_on_tile_failures(cfg, *stats, path); rc != 0) return rc;
+    if (const int rc = fail_on_tile_failures(tool.scene, *stats, path); rc != 0) return rc;
     std::printf("svs gallery: %-40s %s\n", path.c_str(), entry.description.c_str());
   }
   return 0;

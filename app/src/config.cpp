@@ -685,8 +685,20 @@ std::vector<ConfigField> make_fields() {
   f.push_back(boolean("terrain", "assume_latlon", "assume-latlon",
                       "take a GeoTIFF without GeoKeys (no CRS) as geographic lat/lon degrees; false = refuse it",
                       [](auto& c) -> auto& { return c.terrain.assume_latlon; }));
-  f.push_back(text("terrain", "pyramid", "pyramid", "tile pyramid from `svs prep`: chunked LOD terrain (overrides dem)",
+  f.push_back(text("terrain", "pyramid", "pyramid",
+                   "tile pyramid from `svs prep`: chunked LOD terrain (drawn instead of dem; dem, if given, is the "
+                   "ground under it for the below-terrain check and the simulator)",
                    [](auto& c) -> auto& { return c.terrain.pyramid; }));
+  f.push_back(choice<TerrainMesh>("terrain", "mesh", "terrain-mesh",
+                                  "how a DEM is drawn: its tile pyramid, built on first use into cache_dir, error <= "
+                                  "tau_px on screen (lod); or one mesh of radius_m within max_triangles, error not "
+                                  "bounded (grid)",
+                                  {{"lod", TerrainMesh::kLod}, {"grid", TerrainMesh::kGrid}},
+                                  [](auto& c) -> auto& { return c.terrain.mesh; }));
+  f.push_back(text("terrain", "cache_dir", "terrain-cache",
+                   "folder for the pyramids of DEMs drawn with mesh = lod; empty = $SVS_CACHE_DIR, else "
+                   "$XDG_CACHE_HOME/svs, else ~/.cache/svs",
+                   [](auto& c) -> auto& { return c.terrain.cache_dir; }));
   f.push_back(number("terrain", "tau_px", "tau", 0.25, 16.0, "LOD screen-space error bound, pixels",
                      [](auto& c) -> auto& { return c.terrain.tau_px; }));
   f.push_back(integer("terrain", "cache_mb", "cache-mb", 8, 65536, "LOD tile cache budget, MiB",

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <utility>
 
+#include <glm/trigonometric.hpp>
 #include <spdlog/spdlog.h>
 
 #include "svs/app/layers.h"
@@ -41,7 +43,7 @@ FrameLoop::FrameLoop(Scene& scene, const Config& cfg, display::Renderer& rendere
       font_(font),
       camera_(camera),
       options_(std::move(options)),
-      policy_(cfg.degrade, 1.0 / cfg.run.rate_hz, cfg.render, cfg.terrain.tau_px, scene.uses_pyramid(cfg)),
+      policy_(cfg.degrade, 1.0 / cfg.run.rate_hz, cfg.render, cfg.terrain.tau_px, scene.uses_pyramid()),
       health_(cfg.run.health),
       mesh_centre_(camera.eye_enu()) {
   assert(cfg.run.rate_hz > 0.0);
@@ -83,7 +85,26 @@ Status FrameLoop::warm_up(bool with_overlay, bool profiled_too) {
 // (tried again each time it has moved a quarter window since the last try).
 void FrameLoop::keep_mesh_around_eye() {
   const glm::dvec3 eye = camera_.eye_enu();
-  if (scene_.uses_pyramid(cfg_) || glm::length(glm::dvec2(eye - mesh_centre_)) <= cfg_.terrain.radius_m / 2.0) {
+  if (scene_.uses_pyramid()) {
+    // The LOD follows the eye by itself; with the DEM known, the aircraft is
+    // "outside the terrain" where the grid path would find nothing to mesh:
+    // no DEM within radius_m of it.
+    const display::AircraftPose& p = camera_.pose();
+    const terrain::DemGrid& dem = scene_.dem;
+    const double dlat = cfg_.terrain.radius_m / 111320.0;
+    const double dlon = dlat / std::max(0.01, std::cos(glm::radians(p.lat_deg)));
+    const bool far_off = dem.width > 1 &&
+                         (p.lat_deg > dem.lat_north_deg + dlat || p.lat_deg < dem.lat_south_deg - dlat ||
+                          p.lon_deg < dem.lon_west_deg - dlon || p.lon_deg > dem.lon_east_deg + dlon);
+    if (far_off != state_.outside_terrain) {
+      spdlog::warn("{}: {}", options_.log_name,
+                   far_off ? "terrain unavailable here: no DEM within radius_m of the aircraft" : "terrain available again");
+    }
+    state_.outside_terrain = far_off;
+    if (far_off) ++frames_outside_terrain_;
+    return;
+  }
+  if (glm::length(glm::dvec2(eye - mesh_centre_)) <= cfg_.terrain.radius_m / 2.0) {
     state_.outside_terrain = false;
     failed_remesh_at_.reset();  // back inside: a later excursion to the same place tries (and annunciates) again
     return;

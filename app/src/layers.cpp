@@ -123,7 +123,7 @@ Status write_layer_gallery(display::Renderer& renderer, const Scene& scene, cons
       terrain_replaced = true;
       use = &*valley;
     } else {
-      if (scene.uses_pyramid(cfg) || !scene.dem.contains(e.entry.pose.lat_deg, e.entry.pose.lon_deg)) {
+      if (!scene.dem.contains(e.entry.pose.lat_deg, e.entry.pose.lon_deg)) {
         std::printf("svs gallery: %-40s skipped (made for Kauai: --dem N22W160.hgt)\n", e.entry.name.c_str());
         continue;
       }

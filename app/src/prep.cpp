@@ -3,12 +3,17 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include <spdlog/spdlog.h>
+
 #include "svs/app/stop_signal.h"
 #include "svs/terrain/prep.h"
+#include "svs/terrain/pyramid.h"
 
 namespace svs::app {
 
@@ -92,6 +97,59 @@ int command_prep(const PrepArgs& args) {
               static_cast<double>(options.memory_cap_bytes) / (1024.0 * 1024.0));
   // A signal after the file was renamed into place: the pyramid is complete, the exit still says why.
   return stopped_exit_status();
+}
+
+Result<std::string> terrain_cache_dir(const TerrainConfig& terrain) {
+  if (!terrain.cache_dir.empty()) return terrain.cache_dir;
+  const auto env = [](const char* name) -> std::string {
+    const char* v = std::getenv(name);
+    return v ? v : "";
+  };
+  if (const std::string d = env("SVS_CACHE_DIR"); !d.empty()) return d;
+  if (const std::string d = env("XDG_CACHE_HOME"); !d.empty()) return (std::filesystem::path(d) / "svs").string();
+  if (const std::string d = env("HOME"); !d.empty()) return (std::filesystem::path(d) / ".cache" / "svs").string();
+  return make_error(ErrorCode::kConfig, "no terrain cache folder: HOME is not set; set [terrain] cache_dir or "
+                                        "SVS_CACHE_DIR, or draw the grid mesh (--terrain-mesh grid)");
+}
+
+Result<std::string> dem_pyramid(const TerrainConfig& terrain) {
+  auto dir = terrain_cache_dir(terrain);
+  if (!dir) return dir.error();
+  std::error_code ec;
+  std::filesystem::create_directories(*dir, ec);
+  if (ec) {
+    return make_error(ErrorCode::kIo, "terrain cache folder " + *dir + " cannot be created (" + ec.message() +
+                                          "); set [terrain] cache_dir or SVS_CACHE_DIR, or --terrain-mesh grid");
+  }
+  // The path names the file; prep's fingerprint (content CRC) decides whether it is up to date.
+  const std::filesystem::path dem(terrain.dem);
+  const std::string absolute = std::filesystem::absolute(dem, ec).lexically_normal().string();
+  char hash[16];
+  std::snprintf(hash, sizeof hash, "%08x", terrain::crc32_of(absolute.data(), absolute.size()));
+  const std::string pyramid = (std::filesystem::path(*dir) / (dem.stem().string() + "-" + hash + ".svsp")).string();
+  terrain::PrepOptions options;
+  options.read.assume_latlon = terrain.assume_latlon;
+  options.cancelled = [] { return stop_requested() != 0; };
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  if (terminal) options.progress = draw_bar;
+  auto summary = terrain::prep_terrain({terrain.dem}, pyramid, options);
+  if (!summary) return make_error(summary.error().code, "terrain pyramid of " + terrain.dem + ": " + summary.error().message);
+  if (summary->cancelled) {
+    return make_error(ErrorCode::kIo, "terrain pyramid of " + terrain.dem + ": stopped by " +
+                                          std::string(stop_signal_name()) + " before it was written");
+  }
+  if (summary->bad_tiles > 0) {
+    spdlog::warn("terrain cache {} had {} bad tiles (the first: {}): rebuilt", pyramid, summary->bad_tiles,
+                 summary->first_bad_tile);
+  }
+  if (summary->up_to_date) {
+    spdlog::info("terrain: {} from the cache {} ({} tiles, checked in {:.2f} s)", terrain.dem, pyramid,
+                 summary->tiles, summary->seconds);
+  } else {
+    spdlog::info("terrain: {} prepared into the cache {} ({} tiles in {} levels, {:.2f} s)", terrain.dem, pyramid,
+                 summary->tiles, summary->levels, summary->seconds);
+  }
+  return pyramid;
 }
 
 }  // namespace svs::app

@@ -103,7 +103,8 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
 
   // The display: the scenario's terrain and size over the given settings.
   const double rate_hz = options.frame_rate_hz > 0.0 ? options.frame_rate_hz : sc.frame_rate_hz;
-  const app::Config cfg = scenario_display_config(sc, options.display, options.size_from_scenario, rate_hz);
+  app::Config cfg = scenario_display_config(sc, options.display, options.size_from_scenario, rate_hz);
+  cfg.terrain.complete_frames = true;  // on the virtual clock: each frame's tiles loaded, byte-identical reruns
   const int width = static_cast<int>(cfg.view.width_px), height = static_cast<int>(cfg.view.height_px);
   auto opened = open_display_view(cfg);
   if (!opened) return opened.error();

@@ -41,8 +41,8 @@ app::Config scenario_display_config(const sim::Scenario& sc, app::Config cfg, bo
     cfg.camera.lat_deg = sc.terrain.procedural_lat_deg;
     cfg.camera.lon_deg = sc.terrain.procedural_lon_deg;
   } else {
-    cfg.terrain.dem = sc.terrain.dem;
-    cfg.terrain.pyramid.clear();  // async paging would make frames depend on timing
+    cfg.terrain.dem = sc.terrain.dem;  // drawn as terrain.mesh says (by default its cached pyramid)
+    cfg.terrain.pyramid.clear();
     cfg.camera.lat_deg = sc.runway.lat_deg;
     cfg.camera.lon_deg = sc.runway.lon_deg;
   }

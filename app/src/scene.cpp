@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "svs/app/prep.h"
 #include "svs/core/clock.h"
 #include "svs/terrain/dem_readers.h"
 #include "svs/terrain/procedural.h"
@@ -24,11 +25,12 @@ Status remesh(Scene& scene, const app::Config& cfg, double lat_deg, double lon_d
 }
 
 Status attach_terrain(display::Renderer& renderer, const Scene& scene, const app::Config& cfg) {
-  if (scene.uses_pyramid(cfg)) {
+  if (scene.uses_pyramid()) {
     display::LodSettings lod;
     lod.tau_px = cfg.terrain.tau_px;
     lod.cache_bytes = static_cast<std::size_t>(cfg.terrain.cache_mb) << 20;
-    return renderer.set_terrain_pyramid(cfg.terrain.pyramid, *scene.frame, scene.geoid ? &*scene.geoid : nullptr, lod);
+    lod.complete_frames = cfg.terrain.complete_frames;
+    return renderer.set_terrain_pyramid(scene.pyramid, *scene.frame, scene.geoid ? &*scene.geoid : nullptr, lod);
   }
   return renderer.set_terrain(scene.mesh, *scene.frame, &scene.dem);
 }
@@ -36,8 +38,8 @@ Status attach_terrain(display::Renderer& renderer, const Scene& scene, const app
 Result<Scene> load_scene(const app::Config& cfg) {
   Scene scene;
   const TimePoint t0 = Clock::now();
-  if (!cfg.terrain.pyramid.empty()) {
-    scene.dem.source = cfg.terrain.pyramid;  // the renderer pages the pyramid itself
+  if (cfg.terrain.dem.empty() && !cfg.terrain.pyramid.empty()) {
+    scene.dem.source = cfg.terrain.pyramid;  // the renderer pages the pyramid itself; no ground heights
   } else if (cfg.terrain.dem.empty()) {
     terrain::ProceduralParams params;
     params.seed = static_cast<std::uint32_t>(cfg.terrain.procedural_seed);
@@ -67,7 +69,13 @@ Result<Scene> load_scene(const app::Config& cfg) {
   }
   scene.frame = std::make_unique<terrain::LocalFrame>(
       terrain::Geodetic{cfg.camera.lat_deg, cfg.camera.lon_deg, 0.0});
-  if (!scene.uses_pyramid(cfg)) {
+  if (!cfg.terrain.pyramid.empty()) {
+    scene.pyramid = cfg.terrain.pyramid;
+  } else if (!cfg.terrain.dem.empty() && cfg.terrain.mesh == TerrainMesh::kLod) {
+    auto pyramid = dem_pyramid(cfg.terrain);
+    if (!pyramid) return pyramid.error();
+    scene.pyramid = std::move(*pyramid);
+  } else {
     if (Status s = remesh(scene, cfg, cfg.camera.lat_deg, cfg.camera.lon_deg); !s) return s.error();
   }
   return scene;

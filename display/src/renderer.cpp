@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string_view>
 
@@ -271,19 +272,40 @@ void Renderer::Impl::draw_lod(const Camera& camera, double eye_height_m, RenderS
   pager.begin_frame();
   const terrain::LodView view = make_lod_view(camera);
   const terrain::LodOptions options{l.settings.tau_px, true};
-  const terrain::LodSelection selection = terrain::select_lod(
-      *l.tree, view, options, [&](const terrain::TileKey& k) { return pager.acquire(k) != nullptr; });
-  // Velocity from successive eye positions: prefetch where the aircraft will be.
-  terrain::LodView ahead = view;
-  if (l.last_eye) ahead.eye_enu += (view.eye_enu - *l.last_eye) * l.settings.prefetch_frames;
-  l.last_eye = view.eye_enu;
-  ahead.cull = false;
-  pager.request(selection.missing, terrain::wanted_tiles(*l.tree, ahead, options));
-  for (const auto& failure : pager.take_failures()) {
-    ++stats.tile_failures;
-    ++l.failures_total;
-    spdlog::error("terrain tile {} unusable, its parent is drawn instead: {}", failure.key.to_string(),
-                  failure.message);
+  const auto select = [&] {
+    return terrain::select_lod(*l.tree, view, options,
+                               [&](const terrain::TileKey& k) { return pager.acquire(k) != nullptr; });
+  };
+  const auto report_failures = [&] {
+    for (const auto& failure : pager.take_failures()) {
+      ++stats.tile_failures;
+      ++l.failures_total;
+      spdlog::error("terrain tile {} unusable, its parent is drawn instead: {}", failure.key.to_string(),
+                    failure.message);
+    }
+  };
+  terrain::LodSelection selection = select();
+  const auto all_failed = [&] {
+    return std::all_of(selection.missing.begin(), selection.missing.end(),
+                       [&](const terrain::TileKey& k) { return pager.failed(k); });
+  };
+  if (l.settings.complete_frames) {
+    // Load what is wanted and select again, level by level, until the
+    // selection is the one with everything resident (the depth bounds it).
+    for (int level = 0; level < 32 && !all_failed(); ++level) {
+      pager.request(selection.missing);
+      pager.wait_idle();
+      report_failures();
+      selection = select();
+    }
+  } else {
+    // Velocity from successive eye positions: prefetch where the aircraft will be.
+    terrain::LodView ahead = view;
+    if (l.last_eye) ahead.eye_enu += (view.eye_enu - *l.last_eye) * l.settings.prefetch_frames;
+    l.last_eye = view.eye_enu;
+    ahead.cull = false;
+    pager.request(selection.missing, terrain::wanted_tiles(*l.tree, ahead, options));
+    report_failures();
   }
   TerrainLodLighting lighting;
   lighting.sun_azimuth_deg = settings.shading.sun_azimuth_deg;
@@ -291,6 +313,7 @@ void Renderer::Impl::draw_lod(const Camera& camera, double eye_height_m, RenderS
   lighting.ambient = settings.shading.ambient;
   TerrainLodDrawParams params;
   params.tau_px = l.settings.tau_px;
+  if (l.settings.complete_frames) params.max_uploads = std::numeric_limits<std::size_t>::max();
   const auto& c = settings.colouring;
   const TerrainLodDrawStats drawn = l.pass->draw(camera, lighting, selection, pager, params, [&](GLuint p) {
     glUniform1i(glGetUniformLocation(p, "u_scheme"), static_cast<int>(c.scheme));

@@ -58,3 +58,5 @@ add_test(NAME Svs.SoakReportsRealFiguresAndEveryInjectedFault
   COMMAND ${CMAKE_COMMAND} -DSVS=$<TARGET_FILE:svs> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/soak
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_soak.cmake)
 set_tests_properties(Svs.SoakReportsRealFiguresAndEveryInjectedFault PROPERTIES LABELS "cli;gl" TIMEOUT 300)
+
+svs_script_tests_use_cache()

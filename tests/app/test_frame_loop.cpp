@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -28,9 +29,12 @@ struct Rig {
   symbology::Font font;
 };
 
-std::unique_ptr<Rig> open_rig(const std::string& dem, double lat, double lon) {
+// The grid mesh unless asked: most tests here are about its re-meshing.
+std::unique_ptr<Rig> open_rig(const std::string& dem, double lat, double lon,
+                              TerrainMesh mesh = TerrainMesh::kGrid) {
   Config cfg;
   cfg.terrain.dem = dem;
+  cfg.terrain.mesh = mesh;
   cfg.terrain.radius_m = 5000.0;  // small window: quick re-meshes
   cfg.terrain.max_triangles = 20000;
   cfg.view.width_px = 160;
@@ -70,8 +74,8 @@ struct Flight {
 };
 
 // Starts over 22.10 N 159.60 W; null when headless EGL or the DEM failed to open.
-std::unique_ptr<Flight> fly_over_kauai() {
-  auto rig = open_rig(test::shared_file("dem/N22W160.hgt"), 22.10, -159.60);
+std::unique_ptr<Flight> fly_over_kauai(TerrainMesh mesh = TerrainMesh::kGrid) {
+  auto rig = open_rig(test::shared_file("dem/N22W160.hgt"), 22.10, -159.60, mesh);
   if (!rig) return nullptr;
   return std::make_unique<Flight>(std::move(rig));
 }
@@ -136,6 +140,43 @@ TEST(FrameLoop, SecondExcursionOffTheDemToTheSamePlaceIsAnnunciatedAgain) {
   EXPECT_GT(flight->loop.frames_outside_terrain(), outside_first);
   EXPECT_TRUE(unavailable_at(22.10, -149.90));
   EXPECT_EQ(flight->loop.remeshes(), remeshes_before);
+}
+
+// The default: a DEM is drawn through its pyramid (built into the terrain
+// cache) and the DEM stays the ground under it. Off the DEM and under the
+// terrain are annunciated as on the grid path.
+TEST(FrameLoop, DemDrawnByDefaultAsItsCachedPyramidAnnunciatesOffTheDemAndBelowTheTerrain) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  EXPECT_EQ(Config{}.terrain.mesh, TerrainMesh::kLod);
+  auto flight = fly_over_kauai(TerrainMesh::kLod);
+  ASSERT_NE(flight, nullptr) << "headless EGL, the Kauai DEM or its cached pyramid failed to open";
+  ASSERT_TRUE(flight->rig->scene.uses_pyramid());
+  EXPECT_TRUE(std::filesystem::exists(flight->rig->scene.pyramid)) << flight->rig->scene.pyramid;
+  EXPECT_GT(flight->rig->scene.dem.width, 1000) << "the DEM is the ground under the pyramid";
+
+  auto over = flight->step(22.10, -159.60);
+  ASSERT_TRUE(over.ok()) << over.error().message;
+  EXPECT_TRUE(over->terrain_drawn);
+  EXPECT_FALSE(over->inputs.pfd.terrain_unavailable);
+  auto away = flight->step(22.10, -149.90);  // 1000 km east
+  ASSERT_TRUE(away.ok()) << away.error().message;
+  EXPECT_TRUE(away->inputs.pfd.terrain_unavailable);
+  EXPECT_EQ(flight->loop.frames_outside_terrain(), 1u);
+  auto back = flight->step(22.05, -159.40);
+  ASSERT_TRUE(back.ok());
+  EXPECT_FALSE(back->inputs.pfd.terrain_unavailable);
+  EXPECT_EQ(flight->loop.remeshes(), 0u) << "the LOD follows the eye without re-meshing";
+
+  // Inside the western ridge: the DEM under the pyramid says so.
+  auto ground = flight->rig->scene.dem.sample(22.07, -159.50);
+  ASSERT_TRUE(ground.ok());
+  const TimePoint now = Clock::now();
+  flight->store.publish_position({22.07, -159.50, (*ground - 200.0) * units::kMetresToFeet}, now, now);
+  auto inside = flight->loop.step(flight->store.snapshot(now));
+  ASSERT_TRUE(inside.ok());
+  EXPECT_FALSE(inside->terrain_drawn);
+  EXPECT_TRUE(inside->inputs.pfd.below_terrain);
+  EXPECT_EQ(flight->loop.frames_below_terrain(), 1u);
 }
 
 TEST(FrameLoop, InvalidPositionRemovesTheTerrainWithoutEndingTheLoop) {

@@ -63,3 +63,5 @@ add_test(NAME Svs.ConfigReferenceMatchesDocs
   COMMAND ${CMAKE_COMMAND} -DSVS=$<TARGET_FILE:svs> -DDOC=${CMAKE_SOURCE_DIR}/docs/config.md
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_config_doc.cmake)
 set_tests_properties(Svs.ConfigReferenceMatchesDocs PROPERTIES LABELS cli)
+
+svs_script_tests_use_cache()

@@ -4,24 +4,22 @@
 // with the first row the renderer drew anything but sky in. Nothing of the
 // renderer's mesh, LOD or sea shader is used by the ray-cast.
 //
-// The chunked-LOD terrain of a pyramid (svs prep) is held to the bound the
-// issue asks of the default view (median 0 px, p95 <= 1, max <= 2). The grid
-// mesh that `--dem` draws by default (a 40 km window, every 3rd or 4th sample)
-// is measured too and its figures printed: on mountains they are the gap still
-// open (the pixel-accurate default is the LOD path, not yet the default).
+// The default view of a DEM (its pyramid from the terrain cache, chunked LOD)
+// is held to median 0 px, p95 <= 1, max <= 2. The grid mesh (terrain.mesh =
+// grid: a 40 km window, every 3rd or 4th sample) is measured too and its
+// figures printed: on mountains it misses that bound, which is why it is not
+// the default.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <vector>
 
 #include "render_fixture.h"
 #include "svs/app/config.h"
 #include "svs/app/scene.h"
 #include "svs/core/units.h"
-#include "svs/terrain/prep.h"
 
 using namespace svs;
 using namespace svs::display;
@@ -154,44 +152,38 @@ struct Measured {
   std::vector<Skyline> lod, grid;
 };
 
-// The program's own scene for a DEM (app::load_scene with the default config:
-// the grid mesh `--dem` draws) and a pyramid of the same DEM (svs prep), each
-// pose rendered with every wanted tile resident and compared with the ray-cast.
+// The program's own scene for a DEM with the default config (app::load_scene:
+// its pyramid from the terrain cache, chunked LOD) and with terrain.mesh =
+// grid; each pose rendered as the tools render it (every wanted tile
+// resident) and compared with the ray-cast.
 Measured measure(const std::string& dem_file, const std::vector<Pose>& poses) {
   Measured m;
-  const auto dir = std::filesystem::path(::testing::TempDir()) / "svs_skyline";
-  std::filesystem::create_directories(dir);
-  const std::string pyramid = (dir / "terrain.pyr").string();
-  terrain::PrepOptions prep;
-  prep.force = true;
-  prep.horizon_max_distance_m = 4000.0;  // quick: the skyline does not depend on it
-  auto summary = terrain::prep_terrain({dem_file}, pyramid, prep);
-  EXPECT_TRUE(summary.ok()) << (summary ? "" : summary.error().message);
-  app::Config cfg;
-  cfg.terrain.dem = dem_file;
-  cfg.camera = poses.front().pose;
-  auto scene = app::load_scene(cfg);
-  EXPECT_TRUE(scene.ok()) << (scene ? "" : scene.error().message);
   auto platform = create_headless_platform();
   EXPECT_TRUE(platform.ok());
-  if (!summary || !scene || !platform) return m;
-  for (bool lod : {true, false}) {
+  if (!platform) return m;
+  for (app::TerrainMesh mesh : {app::TerrainMesh::kLod, app::TerrainMesh::kGrid}) {
+    app::Config cfg;
+    cfg.terrain.dem = dem_file;
+    cfg.terrain.mesh = mesh;
+    cfg.terrain.complete_frames = true;  // as svs render and replay draw
+    cfg.camera = poses.front().pose;
+    auto scene = app::load_scene(cfg);
+    EXPECT_TRUE(scene.ok()) << (scene ? "" : scene.error().message);
     auto renderer = Renderer::create(**platform, kW, kH);
     EXPECT_TRUE(renderer.ok());
-    if (!renderer) return m;
-    const Status attached = lod ? (*renderer)->set_terrain_pyramid(pyramid, *scene->frame, nullptr, LodSettings{})
-                                : (*renderer)->set_terrain(scene->mesh, *scene->frame, &scene->dem);
-    EXPECT_TRUE(attached.ok());
+    if (!scene || !renderer) return m;
+    EXPECT_EQ(scene->uses_pyramid(), mesh == app::TerrainMesh::kLod);
+    const Status attached = app::attach_terrain(**renderer, *scene, cfg);
+    EXPECT_TRUE(attached.ok()) << (attached ? "" : attached.error().message);
     for (const Pose& p : poses) {
       Camera camera(*scene->frame, nullptr);
       camera.set_viewport(kW, kH);
       camera.set_pose(p.pose);
       auto stats = (*renderer)->render({.camera = &camera});
-      for (int round = 0; stats && stats->chunks_missing > 0 && round < 64; ++round) {
-        (*renderer)->wait_for_paging();
-        stats = (*renderer)->render({.camera = &camera});
-      }
       EXPECT_TRUE(stats.ok());
+      if (stats) {
+        EXPECT_EQ(stats->chunks_missing, 0u) << p.name;
+      }
       (*renderer)->finish();
       RayCaster caster(scene->dem, camera);
       const glm::dvec3 eye = camera.eye_enu();
@@ -200,10 +192,10 @@ Measured measure(const std::string& dem_file, const std::vector<Pose>& poses) {
         return glm::normalize(camera.to_enu(p.pose.lat_deg + dlat, p.pose.lon_deg + dlon, height_m + dh) - eye);
       };
       caster.set_axes(axis(0.0, 1e-4, 0.0), axis(1e-4, 0.0, 0.0), axis(0.0, 0.0, 100.0));
-      (lod ? m.lod : m.grid).push_back(compare(*(*renderer)->read_gbuffer(GBufferQuantity::kLayer), caster));
+      const Skyline sky = compare(*(*renderer)->read_gbuffer(GBufferQuantity::kLayer), caster);
+      (mesh == app::TerrainMesh::kLod ? m.lod : m.grid).push_back(sky);
     }
   }
-  std::filesystem::remove_all(dir);
   return m;
 }
 
@@ -211,7 +203,7 @@ void check(const std::vector<Pose>& poses, const Measured& m) {
   ASSERT_EQ(m.lod.size(), poses.size());
   ASSERT_EQ(m.grid.size(), poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    std::printf("skyline %-44s LOD median %.0f p95 %.0f max %.0f px | grid mesh (default) median %.0f p95 %.0f max %.0f px\n",
+    std::printf("skyline %-44s default (LOD) median %.0f p95 %.0f max %.0f px | mesh = grid median %.0f p95 %.0f max %.0f px\n",
                 poses[i].name, m.lod[i].median, m.lod[i].p95, m.lod[i].max, m.grid[i].median, m.grid[i].p95,
                 m.grid[i].max);
     EXPECT_EQ(m.lod[i].median, 0.0) << poses[i].name;
@@ -220,12 +212,12 @@ void check(const std::vector<Pose>& poses, const Measured& m) {
   }
 }
 
-TEST(Skyline, ChunkedLodMatchesTheRayCastOnKauaiAndTheGridMeshIsMeasured) {
+TEST(Skyline, DefaultViewMatchesTheRayCastOnKauaiAndTheGridMeshIsMeasured) {
   SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
   check(kKauaiPoses, measure(shared_file("dem/N22W160.hgt"), kKauaiPoses));
 }
 
-TEST(Skyline, ChunkedLodMatchesTheRayCastOnFujiAndTheGridMeshIsMeasured) {
+TEST(Skyline, DefaultViewMatchesTheRayCastOnFujiAndTheGridMeshIsMeasured) {
   SVS_REQUIRE_SHARED_FILE("dem/mt_fuji_90m.tif");
   check(kFujiPoses, measure(shared_file("dem/mt_fuji_90m.tif"), kFujiPoses));
 }

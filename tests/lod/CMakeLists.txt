@@ -18,3 +18,5 @@ add_test(NAME Svs.PrepRerunOnUnchangedInputIsANoOp COMMAND sh -c
   $<TARGET_FILE:svs> ${SVS_SHARED_DATA_DIR}/dem/N22W160.hgt ${CMAKE_CURRENT_BINARY_DIR}/kauai.svsp)
 set_tests_properties(Svs.PrepRerunOnUnchangedInputIsANoOp PROPERTIES LABELS "cli;lod" SKIP_RETURN_CODE 77
   PASS_REGULAR_EXPRESSION "prep: 1944 tiles in 7 levels.*\nprep: .*kauai.svsp is up to date \\(1944 tiles")
+
+svs_script_tests_use_cache()

@@ -35,3 +35,5 @@ add_test(NAME Svs.BenchOfACanScenarioSaysItIsUdpOnly
           --out ${CMAKE_CURRENT_BINARY_DIR}/bench-can)
 set_tests_properties(Svs.BenchOfACanScenarioSaysItIsUdpOnly PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "over CAN: svs bench sends over loopback UDP only")
+
+svs_script_tests_use_cache()

@@ -15,3 +15,5 @@ svs_add_test(test_terrain
     test_runways.cpp
   LIBS svs::terrain
   LABELS terrain)
+
+svs_script_tests_use_cache()

@@ -19,10 +19,21 @@
 
 namespace svs::app {
 
+// How a DEM file (terrain.dem) is drawn.
+enum class TerrainMesh {
+  kLod,   // its tile pyramid, built by prep into cache_dir on first use: chunked LOD, error <= tau_px
+  kGrid,  // one grid mesh of radius_m around the camera within max_triangles (error not bounded)
+};
+
 struct TerrainConfig {
   std::string dem;              // DEM file (.hgt / .tif); empty = built-in procedural terrain
   std::string geoid;            // GeographicLib .pgm geoid; empty = heights taken as ellipsoidal
-  std::string pyramid;          // `svs prep` tile pyramid: chunked LOD instead of the DEM grid mesh
+  std::string pyramid;          // `svs prep` tile pyramid: chunked LOD (the DEM, if given too, is the ground below it)
+  TerrainMesh mesh = TerrainMesh::kLod;
+  std::string cache_dir;        // where a DEM's pyramid is kept; empty = $SVS_CACHE_DIR, $XDG_CACHE_HOME/svs, ~/.cache/svs
+  // Not a config key: set by the offline commands (render, gallery, replay) so
+  // that each frame waits for every tile it wants (complete, deterministic).
+  bool complete_frames = false;
   bool assume_latlon = false;   // a GeoTIFF without GeoKeys taken as lat/lon degrees (else refused)
   double tau_px = 1.0;          // LOD screen-space error bound, pixels
   std::int64_t cache_mb = 192;  // LOD tile cache budget

@@ -36,6 +36,11 @@ struct LodSettings {
   double tau_px = 1.0;                      // screen-space error bound (Ulrich), pixels
   std::size_t cache_bytes = 192u << 20;     // pager's LRU budget
   double prefetch_frames = 45.0;            // prefetch where the eye will be this many frames ahead
+  // Each frame waits until every tile its selection wants is resident (or
+  // failed) and uploads them all: complete and deterministic frames for the
+  // offline tools and the virtual-clock replay. Off for a display in real
+  // time, whose frames never wait for the disk.
+  bool complete_frames = false;
 };
 
 struct RenderStats {
