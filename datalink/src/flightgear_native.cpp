@@ -1,7 +1,6 @@
 #include "svs/datalink/flightgear_native.h"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include "bytes.h"
@@ -43,28 +42,27 @@ Decoded<FlightGearNativeData> flightgear_native_decode(std::span<const std::uint
   d.longitude_rad = r.f64v();
   d.latitude_rad = r.f64v();
   d.altitude_m = r.f64v();
-  float* const floats[] = {&d.agl_m,        &d.phi_rad,        &d.theta_rad,      &d.psi_rad,     &d.alpha_rad,
-                           &d.beta_rad,     &d.phidot_rad_s,   &d.thetadot_rad_s, &d.psidot_rad_s, &d.vcas_kt,
-                           &d.climb_rate_fps, &d.v_north_fps,  &d.v_east_fps,     &d.v_down_fps,  &d.u_body_fps,
-                           &d.v_body_fps,   &d.w_body_fps,     &d.a_x_pilot,      &d.a_y_pilot,   &d.a_z_pilot,
-                           &d.stall_warning, &d.slip_deg};
-  static constexpr const char* kNames[] = {"agl",      "phi",      "theta",   "psi",     "alpha",     "beta",
-                                           "phidot",   "thetadot", "psidot",  "vcas",    "climb_rate", "v_north",
-                                           "v_east",   "v_down",   "v_wind_body_north", "v_wind_body_east",
-                                           "v_wind_body_down", "A_X_pilot", "A_Y_pilot", "A_Z_pilot", "stall_warning",
-                                           "slip_deg"};
-  static_assert(std::size(floats) == std::size(kNames));
-  if (!std::isfinite(d.longitude_rad) || !std::isfinite(d.latitude_rad) || !std::isfinite(d.altitude_m)) {
-    return decode_failure(DecodeError::kNonFinite, "fgfs-native: position is not finite");
-  }
-  for (std::size_t i = 0; i < std::size(floats); ++i) {
-    *floats[i] = r.f32v();
-    if (!std::isfinite(*floats[i])) {
-      return decode_failure(DecodeError::kNonFinite, std::string("fgfs-native: ") + kNames[i] + " is not finite");
-    }
-  }
-  if (std::abs(d.latitude_rad) > std::numbers::pi / 2 + 1e-9 || std::abs(d.longitude_rad) > 2 * std::numbers::pi) {
-    return decode_failure(DecodeError::kOutOfRange, "fgfs-native: latitude/longitude outside the radian range");
+  // In wire order; `read`: flightgear_native_state turns it into a published value.
+  const struct {
+    float* field;
+    bool read;
+  } floats[] = {{&d.agl_m, true},           {&d.phi_rad, true},       {&d.theta_rad, true},
+                {&d.psi_rad, true},         {&d.alpha_rad, true},     {&d.beta_rad, false},
+                {&d.phidot_rad_s, false},   {&d.thetadot_rad_s, false}, {&d.psidot_rad_s, false},
+                {&d.vcas_kt, true},         {&d.climb_rate_fps, true}, {&d.v_north_fps, true},
+                {&d.v_east_fps, true},      {&d.v_down_fps, false},   {&d.u_body_fps, false},
+                {&d.v_body_fps, false},     {&d.w_body_fps, false},   {&d.a_x_pilot, false},
+                {&d.a_y_pilot, false},      {&d.a_z_pilot, false},    {&d.stall_warning, false},
+                {&d.slip_deg, false}};
+  // Per-field validity: a NaN/Inf where the display reads a value is returned
+  // as it is (Ingest publishes that value invalid and counts it), as is a
+  // latitude beyond the pole (the range check invalidates it); one in a field
+  // the display does not read is ignored. Only the structure (length,
+  // version, array counts) rejects the datagram.
+  for (double v : {d.longitude_rad, d.latitude_rad, d.altitude_m}) d.non_finite_fields += std::isfinite(v) ? 0u : 1u;
+  for (const auto& f : floats) {
+    *f.field = r.f32v();
+    if (f.read && !std::isfinite(*f.field)) ++d.non_finite_fields;
   }
   d.num_engines = detail::be32(&b[kOffEngines]);
   d.num_tanks = detail::be32(&b[kOffTanks]);
@@ -76,8 +74,7 @@ Decoded<FlightGearNativeData> flightgear_native_decode(std::span<const std::uint
   }
   d.cur_time = detail::be32(&b[kOffTime]);
   d.warp = static_cast<std::int32_t>(detail::be32(&b[kOffTime + 4]));
-  d.visibility_m = detail::f32(detail::be32(&b[kOffTime + 8]));
-  if (!std::isfinite(d.visibility_m)) return decode_failure(DecodeError::kNonFinite, "fgfs-native: visibility is not finite");
+  d.visibility_m = detail::f32(detail::be32(&b[kOffTime + 8]));  // not read by the display
   return d;
 }
 
@@ -112,7 +109,7 @@ FlightGearNativeState flightgear_native_state(const FlightGearNativeData& d) {
   s.lat_deg = d.latitude_rad * units::kRadToDeg;
   s.lon_deg = d.longitude_rad * units::kRadToDeg;
   s.alt_ft_msl = d.altitude_m * units::kMetresToFeet;
-  if (d.agl_m > kFgNetFdmAglUnknownM) s.agl_ft = static_cast<double>(d.agl_m) * units::kMetresToFeet;
+  if (!(d.agl_m <= kFgNetFdmAglUnknownM)) s.agl_ft = static_cast<double>(d.agl_m) * units::kMetresToFeet;
   s.roll_deg = d.phi_rad * units::kRadToDeg;
   s.pitch_deg = d.theta_rad * units::kRadToDeg;
   s.heading_true_deg = d.psi_rad * units::kRadToDeg;
@@ -122,7 +119,9 @@ FlightGearNativeState flightgear_native_state(const FlightGearNativeData& d) {
   const double u = d.u_body_fps, v = d.v_body_fps, w = d.w_body_fps;
   s.tas_kt = std::sqrt(u * u + v * v + w * w) / units::kFeetPerSecondPerKnot;
   s.ground_speed_kt = std::hypot(static_cast<double>(d.v_north_fps), static_cast<double>(d.v_east_fps)) / units::kFeetPerSecondPerKnot;
-  if (s.ground_speed_kt >= 1.0) {
+  if (!std::isfinite(s.ground_speed_kt)) {
+    s.track_deg = s.ground_speed_kt;  // no direction from a bad velocity: published invalid, not left out
+  } else if (s.ground_speed_kt >= 1.0) {
     double t = std::atan2(static_cast<double>(d.v_east_fps), static_cast<double>(d.v_north_fps)) * units::kRadToDeg;
     s.track_deg = t < 0 ? t + 360.0 : t;
   }

@@ -1,5 +1,6 @@
 #include "svs/datalink/ingest.h"
 
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -8,7 +9,9 @@
 #include "svs/datalink/flightgear.h"
 #include "svs/datalink/flightgear_native.h"
 #include "svs/datalink/gdl90.h"
+#include "svs/datalink/magnetic_model.h"
 #include "svs/datalink/xplane.h"
+#include "svs/core/units.h"
 
 namespace svs::datalink {
 
@@ -45,6 +48,20 @@ Ingest::Ingest(StateStore& store, Protocol protocol, SourceId source)
 }
 
 void Ingest::fail(DecodeError kind) { store_.count_error(source_, kind); }
+
+std::optional<double> Ingest::true_heading(double magnetic_deg) {
+  if (!std::isfinite(magnetic_deg)) return magnetic_deg;  // the range check counts it as non_finite
+  if (last_fix_) {
+    const double year = decimal_year_ ? *decimal_year_
+                                      : decimal_year_from_unix(std::chrono::duration<double>(
+                                            std::chrono::system_clock::now().time_since_epoch()).count());
+    auto f = MagneticModel::wmm2025().field(last_fix_->lat_deg, last_fix_->lon_deg,
+                                            last_fix_->height_ft / units::kMetresToFeet / 1000.0, year);
+    if (f) return magnetic_deg + f->declination_deg;
+  }
+  store_.count_magnetic_unconverted(source_);
+  return std::nullopt;
+}
 
 // The range check (values.h): per value, so one bad field takes down only its
 // own value. Counted per value in range_errors and once per message and kind
@@ -179,13 +196,20 @@ void Ingest::gdl90(std::span<const std::uint8_t> bytes, TimePoint rx) {
       }
       Batch b;
       const Quality pos_q = t->position_valid() ? Quality::kValid : Quality::kInvalid;
+      if (t->position_valid() && in_range(ValueId::kLatitude, t->lat_deg) && in_range(ValueId::kLongitude, t->lon_deg)) {
+        // The height matters little to the declination (0.01 deg per km); pressure altitude will do.
+        last_fix_ = Fix{t->lat_deg, t->lon_deg, t->pressure_altitude_ft.value_or(0.0)};
+      }
       b.add(ValueId::kLatitude, t->lat_deg, pos_q);
       b.add(ValueId::kLongitude, t->lon_deg, pos_q);
       b.add(ValueId::kPressureAltitude, t->pressure_altitude_ft);
       b.add(ValueId::kGroundSpeed, t->ground_speed_kt);
       if (t->vertical_speed_reserved) b.add(ValueId::kVerticalSpeed, 0.0, Quality::kInvalid);
       else b.add(ValueId::kVerticalSpeed, t->vertical_speed_fpm);
+      // The ownship's "track/heading" field is a heading for types 2 (magnetic) and 3 (true).
       if (t->track_type == 1) b.add(ValueId::kTrack, t->track_deg);
+      if (t->track_type == 3) b.add(ValueId::kHeading, t->track_deg);
+      if (t->track_type == 2) b.add_or_invalid(ValueId::kHeading, true_heading(t->track_deg));
       publish_checked(b.span(), rx, t->vertical_speed_reserved ? 1 : 0);
     } else if (const auto* g = std::get_if<Gdl90GeoAltitude>(&*msg)) {
       Batch b;
@@ -197,7 +221,8 @@ void Ingest::gdl90(std::span<const std::uint8_t> bytes, TimePoint rx) {
       // now rather than going stale later.
       b.add_or_invalid(ValueId::kRoll, a->roll_deg);
       b.add_or_invalid(ValueId::kPitch, a->pitch_deg);
-      b.add_or_invalid(ValueId::kHeading, a->heading_deg);
+      if (a->heading_deg && a->heading_magnetic) b.add_or_invalid(ValueId::kHeading, true_heading(*a->heading_deg));
+      else b.add_or_invalid(ValueId::kHeading, a->heading_deg);
       b.add(ValueId::kIndicatedAirspeed, a->ias_kt);
       b.add(ValueId::kTrueAirspeed, a->tas_kt);
       publish_checked(b.span(), rx);

@@ -87,6 +87,8 @@ std::string snapshot_to_json(const StateSnapshot& s, double elapsed_s) {
     u64(o, c.position_jumps);
     o += ",\"position_reacquired\":";
     u64(o, c.position_reacquired);
+    o += ",\"magnetic_unconverted\":";
+    u64(o, c.magnetic_unconverted);
     o += ",\"errors\":{";
     bool fe = true;
     for (std::size_t k = 0; k < kDecodeErrorCount; ++k) {

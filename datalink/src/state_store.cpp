@@ -68,18 +68,38 @@ std::optional<SourceId> StateStore::find_source(const std::string& name) const {
   return std::nullopt;
 }
 
+double StateStore::nominal_period_s(ValueId id, SourceId source) const {
+  if (source < sources_.size() && sources_[source].config.expected_period_s > 0.0) {
+    return sources_[source].config.expected_period_s;
+  }
+  return value_info(id).expected_period_s;
+}
+
 double StateStore::freshness_limit_s(ValueId id, SourceId source) const {
   if (const auto& l = limits_.limit_s[index_of(id)]) return *l;
-  double period = value_info(id).expected_period_s;
-  if (source < sources_.size() && sources_[source].config.expected_period_s > 0.0) {
-    period = sources_[source].config.expected_period_s;
+  if (source < sources_.size()) {
+    if (const auto p = sources_[source].config.protocol) {
+      if (const auto& l = limits_.protocol_limit_s[static_cast<std::size_t>(*p)]) return *l;
+    }
   }
-  return 2.0 * period;
+  const double period = std::max(nominal_period_s(id, source), slots_[index_of(id)][source].interval_s);
+  return limits_.periods * period + limits_.allowance_s;
 }
 
 void StateStore::store_sample(SourceId source, const Sample& s, TimePoint receive_time, bool held) {
   assert(source < sources_.size());
   Slot& slot = slots_[index_of(s.id)][source];
+  if (slot.present) {
+    // The rate the source really sends at (a FlightGear told to send at 10 Hz
+    // against the protocol's nominal 30 Hz), seeded with the nominal period;
+    // a gap far over both is an outage, not a rate.
+    const double nominal = nominal_period_s(s.id, source);
+    const double mean = slot.interval_s > 0.0 ? slot.interval_s : nominal;
+    const double dt = seconds_between(slot.receive_time, receive_time);
+    if (dt >= 0.0 && dt <= FreshnessLimits::kOutageIntervals * std::max(nominal, mean)) {
+      slot.interval_s = mean + FreshnessLimits::kIntervalWeight * (dt - mean);
+    }
+  }
   slot.present = true;
   slot.value = s.value;
   slot.quality = held ? Quality::kInvalid : s.quality;
@@ -235,6 +255,11 @@ void StateStore::count_range_errors(SourceId source, std::uint64_t values) {
   if (values == 0) return;
   std::lock_guard lock(mutex_);
   sources_[source].counters.range_errors += values;
+}
+
+void StateStore::count_magnetic_unconverted(SourceId source) {
+  std::lock_guard lock(mutex_);
+  sources_[source].counters.magnetic_unconverted++;
 }
 
 void StateStore::count_drops(SourceId source, std::uint64_t n) {

@@ -387,7 +387,7 @@ Result<std::unique_ptr<Datalink>> Datalink::start(DatalinkConfig config, StateSt
     ch->port = bound_port(ch->fd.fd);
     ch->name = std::string(to_string(ep.protocol)) + ":" + std::to_string(ch->port);
     ch->source = store.add_source({ch->name, ep.priority.value_or(default_priority(ep.protocol)),
-                                   default_expected_period_s(ep.protocol)});
+                                   default_expected_period_s(ep.protocol), ep.protocol});
     ch->ingest = std::make_unique<Ingest>(store, ep.protocol, ch->source);
     impl->channels.push_back(std::move(ch));
   }
@@ -400,7 +400,8 @@ Result<std::unique_ptr<Datalink>> Datalink::start(DatalinkConfig config, StateSt
     ch->is_can = true;
     ch->protocol = ep.protocol;
     ch->name = std::string(to_string(ep.protocol)) + ":" + ep.interface;
-    ch->source = store.add_source({ch->name, ep.priority.value_or(default_priority(ep.protocol)), 0.0});  // values' own periods
+    ch->source = store.add_source({ch->name, ep.priority.value_or(default_priority(ep.protocol)), 0.0,  // values' own periods
+                                   ep.protocol});
     ch->ingest = std::make_unique<Ingest>(store, ep.protocol, ch->source);
     impl->channels.push_back(std::move(ch));
   }

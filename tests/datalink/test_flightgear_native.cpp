@@ -155,21 +155,12 @@ TEST(FlightGearNative, RejectsMalformedDatagrams) {
   const auto h = flightgear_native_decode(host_order);
   EXPECT_EQ(h.error().kind, DecodeError::kBadVersion);
   EXPECT_NE(h.error().detail.find("byte order"), std::string::npos);
-  auto nan_pos = good;
-  putd(nan_pos, 16, std::numeric_limits<double>::quiet_NaN());
-  EXPECT_EQ(flightgear_native_decode(nan_pos).error().kind, DecodeError::kNonFinite);
-  auto inf_psi = good;
-  putf(inf_psi, 44, std::numeric_limits<float>::infinity());
-  EXPECT_EQ(flightgear_native_decode(inf_psi).error().kind, DecodeError::kNonFinite);
   auto engines = good;
   put32(engines, 120, 5);
   EXPECT_EQ(flightgear_native_decode(engines).error().kind, DecodeError::kOutOfRange);
   auto wheels = good;
   put32(wheels, 304, 0xFFFFFFFFu);
   EXPECT_EQ(flightgear_native_decode(wheels).error().kind, DecodeError::kOutOfRange);
-  auto lat = good;
-  putd(lat, 16, 2.0);  // radians: beyond the pole (a degrees value sent by mistake)
-  EXPECT_EQ(flightgear_native_decode(lat).error().kind, DecodeError::kOutOfRange);
 }
 
 TEST(FlightGearNative, ProtocolNamesAndPort) {
@@ -238,6 +229,93 @@ TEST(FlightGearNative, HighAboveGroundRadioHeightIsNoDataNotAnError) {
   EXPECT_EQ(s[ValueId::kRadioHeight].quality, Quality::kInvalid);
   EXPECT_EQ(errors_of(s, src, DecodeError::kOutOfRange), 0u);
   EXPECT_EQ(s[ValueId::kLatitude].quality, Quality::kValid);
+}
+
+namespace {
+constexpr SourceId kIngestedSource = 1;  // the first source after "local"
+// The snapshot after one datagram through Ingest into a fresh store.
+StateSnapshot ingested(const std::vector<std::uint8_t>& datagram) {
+  StateStore store;
+  const SourceId src = store.add_source({"fgfs-native", 0, 0.0});
+  Ingest in(store, Protocol::kFlightGearNative, src);
+  in.datagram(datagram, Clock::now());
+  return store.snapshot(Clock::now());
+}
+}  // namespace
+
+// Per-field validity (docs/protocols/README.md): one bad field invalidates
+// only the value made from it, counted; the rest of the datagram is valid.
+TEST(FlightGearNative, NanFieldInvalidatesOnlyItsOwnValue) {
+  auto b = handmade();
+  putf(b, 44, std::numeric_limits<float>::infinity());  // psi
+  auto d = flightgear_native_decode(b);
+  ASSERT_TRUE(d.ok()) << d.error().detail;
+  EXPECT_EQ(d->non_finite_fields, 1u);
+
+  const auto s = ingested(b);
+  const SourceId src = kIngestedSource;
+  EXPECT_EQ(s[ValueId::kHeading].quality, Quality::kInvalid);
+  EXPECT_EQ(s[ValueId::kHeading].value, 0.0);  // the store never holds a NaN
+  for (ValueId id : {ValueId::kLatitude, ValueId::kLongitude, ValueId::kAltitudeMsl, ValueId::kPitch, ValueId::kRoll,
+                     ValueId::kIndicatedAirspeed, ValueId::kGroundSpeed, ValueId::kTrack, ValueId::kRadioHeight}) {
+    EXPECT_EQ(s[id].quality, Quality::kValid) << value_info(id).name;
+  }
+  EXPECT_NEAR(s[ValueId::kLatitude].value, 21.98, 1e-9);
+  EXPECT_EQ(s.sources[src].counters.messages, 1u);
+  EXPECT_EQ(errors_of(s, src, DecodeError::kNonFinite), 1u);
+  EXPECT_EQ(s.sources[src].counters.range_errors, 1u);
+}
+
+TEST(FlightGearNative, NanPositionInvalidatesThePositionNotTheAttitude) {
+  auto b = handmade();
+  putd(b, 16, std::numeric_limits<double>::quiet_NaN());  // latitude
+  putf(b, 32, std::numeric_limits<float>::quiet_NaN());   // agl: a NaN is an error, not "unknown"
+  const auto s = ingested(b);
+  const SourceId src = kIngestedSource;
+  EXPECT_EQ(s[ValueId::kLatitude].quality, Quality::kInvalid);
+  EXPECT_EQ(s[ValueId::kRadioHeight].quality, Quality::kInvalid);
+  EXPECT_EQ(s[ValueId::kLongitude].quality, Quality::kValid);
+  EXPECT_EQ(s[ValueId::kPitch].quality, Quality::kValid);
+  EXPECT_NEAR(s[ValueId::kRoll].value, 10.0, 1e-5);
+  EXPECT_EQ(errors_of(s, src, DecodeError::kNonFinite), 1u);  // once per datagram and kind
+  EXPECT_EQ(s.sources[src].counters.range_errors, 2u);        // once per value
+  EXPECT_EQ(s.sources[src].counters.decode_errors, 1u);
+}
+
+TEST(FlightGearNative, BadVelocityInvalidatesGroundSpeedAndTrack) {
+  auto b = handmade();
+  putf(b, 80, std::numeric_limits<float>::quiet_NaN());  // v_east
+  const auto s = ingested(b);
+  const SourceId src = kIngestedSource;
+  EXPECT_EQ(s[ValueId::kGroundSpeed].quality, Quality::kInvalid);
+  EXPECT_EQ(s[ValueId::kTrack].quality, Quality::kInvalid);  // not silently left out
+  EXPECT_EQ(s[ValueId::kHeading].quality, Quality::kValid);
+  EXPECT_EQ(s.sources[src].counters.range_errors, 2u);
+}
+
+TEST(FlightGearNative, LatitudeBeyondThePoleIsInvalidTheRestValid) {
+  auto b = handmade();
+  putd(b, 16, 2.0);  // radians: beyond the pole (a degrees value sent by mistake)
+  const auto s = ingested(b);
+  const SourceId src = kIngestedSource;
+  EXPECT_EQ(s[ValueId::kLatitude].quality, Quality::kInvalid);
+  EXPECT_NEAR(s[ValueId::kLatitude].value, 2.0 * 180 / kPi, 1e-9);  // kept as received for svs monitor
+  EXPECT_EQ(s[ValueId::kHeading].quality, Quality::kValid);
+  EXPECT_EQ(errors_of(s, src, DecodeError::kOutOfRange), 1u);
+}
+
+TEST(FlightGearNative, NanInAFieldTheDisplayDoesNotReadIsIgnored) {
+  auto b = handmade();
+  putf(b, 56, std::numeric_limits<float>::quiet_NaN());   // phidot
+  putf(b, 364, std::numeric_limits<float>::quiet_NaN());  // visibility
+  auto d = flightgear_native_decode(b);
+  ASSERT_TRUE(d.ok()) << d.error().detail;
+  EXPECT_EQ(d->non_finite_fields, 0u);
+  const auto s = ingested(b);
+  const SourceId src = kIngestedSource;
+  EXPECT_EQ(s.sources[src].counters.decode_errors, 0u);
+  EXPECT_EQ(s.sources[src].counters.range_errors, 0u);
+  EXPECT_EQ(s[ValueId::kRoll].quality, Quality::kValid);
 }
 
 namespace {

@@ -42,18 +42,24 @@ struct FlightGearNativeData {
   std::uint32_t cur_time = 0;  // unix seconds
   std::int32_t warp = 0;
   float visibility_m = 0;
+  // NaN/Inf in the fields the display reads (position, agl, attitude, alpha,
+  // vcas, climb rate, v_north/v_east): returned as they are, so Ingest
+  // publishes only those values invalid (per-field validity).
+  std::uint32_t non_finite_fields = 0;
 };
 
 // The same, in the display's units (degrees, feet, knots, ft/min).
 struct FlightGearNativeState {
   double lat_deg = 0, lon_deg = 0, alt_ft_msl = 0;
-  std::optional<double> agl_ft;  // none when the sender marks it unknown
+  std::optional<double> agl_ft;  // none when the sender marks it unknown; NaN stays NaN (an error)
   double roll_deg = 0, pitch_deg = 0, heading_true_deg = 0, aoa_deg = 0, sideslip_deg = 0;
   // tas_kt: |v_wind_body_*|. JSBSim fills those with air-mass-relative
   // velocities; FlightGear 2020.3 with ground-relative ones (measured), so
   // Ingest does not publish it, nor sideslip (FlightGear sends beta = 0).
   double cas_kt = 0, tas_kt = 0, ground_speed_kt = 0, vertical_speed_fpm = 0;
-  std::optional<double> track_deg;  // none below 1 kt ground speed (no direction of travel)
+  // none below 1 kt ground speed (no direction of travel); NaN when the
+  // velocity is (so the track is published invalid, not silently left out)
+  std::optional<double> track_deg;
 };
 
 Decoded<FlightGearNativeData> flightgear_native_decode(std::span<const std::uint8_t> datagram);

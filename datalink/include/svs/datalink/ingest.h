@@ -25,6 +25,11 @@ class Ingest {
   void datagram(std::span<const std::uint8_t> bytes, TimePoint receive_time);  // UDP protocols
   void can_frame(const CanFrame& frame, TimePoint receive_time);              // CAN protocols
 
+  // The date the World Magnetic Model is evaluated on (decimal year) for a
+  // source's magnetic headings; unset: the system clock's, per message.
+  // Replays and tests fix it so a run does not depend on the day.
+  void set_decimal_year(double year) { decimal_year_ = year; }
+
   Protocol protocol() const { return protocol_; }
   SourceId source() const { return source_; }
 
@@ -33,6 +38,10 @@ class Ingest {
   void weather(std::span<const std::uint8_t> bytes, TimePoint rx);
   void flightgear(std::span<const std::uint8_t> bytes, TimePoint rx);
   void flightgear_native(std::span<const std::uint8_t> bytes, TimePoint rx);
+  // A heading the source calls magnetic, made true with the World Magnetic
+  // Model at this source's last valid position (GDL 90 ownship); without one
+  // it is published invalid and counted (magnetic_unconverted).
+  std::optional<double> true_heading(double magnetic_deg);
   void publish_checked(std::span<Sample> samples, TimePoint rx, std::uint64_t decoder_out_of_range = 0);
   void fail(DecodeError kind);
 
@@ -42,6 +51,11 @@ class Ingest {
   std::unique_ptr<CanasSequence> canas_sequence_;
   WeatherReassembler reassembler_;
   std::uint64_t abandoned_seen_ = 0;
+  std::optional<double> decimal_year_;
+  struct Fix {
+    double lat_deg = 0, lon_deg = 0, height_ft = 0;
+  };
+  std::optional<Fix> last_fix_;  // this source's last valid ownship position, for the magnetic model
 };
 
 }  // namespace svs::datalink

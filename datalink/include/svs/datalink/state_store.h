@@ -42,6 +42,7 @@
 #include "svs/datalink/fisb.h"
 #include "svs/datalink/gdl90.h"
 #include "svs/datalink/ownship.h"
+#include "svs/datalink/protocol.h"
 #include "svs/datalink/values.h"
 #include "svs/datalink/weather.h"
 
@@ -62,12 +63,33 @@ struct SourceConfig {
   std::string name;                // e.g. "canaerospace:can0", "gdl90:4000"
   int priority = 0;                // higher wins when two sources give the same value
   double expected_period_s = 0.0;  // > 0: this source's nominal period, overrides the value's
+  std::optional<Protocol> protocol{};  // selects FreshnessLimits::protocol_limit_s
 };
 
-// Per-value freshness limits (seconds); unset -> 2 x expected period.
+// Freshness (docs/protocols/README.md "Freshness"). A valid value is *held*
+// (shown as it last arrived, still valid) until its age exceeds its limit,
+// then it is stale. The limit of value v from source s is, first match:
+//   limit_s[v]                            (config: [datalink.freshness.values])
+//   protocol_limit_s[s's protocol]        (config: [datalink.freshness.sources])
+//   periods x period + allowance_s        (config: [datalink.freshness])
+// with period the larger of the nominal one (the source's declared period,
+// else the value's own, values.h) and the interval the source is seen sending
+// v at (a running mean of its receive intervals; an interval over
+// kOutageIntervals times the mean is an outage, not a rate, and is not
+// averaged in). 2.5 periods tolerate one datagram arriving up to 1.5 periods
+// late; the allowance covers scheduling jitter on a loaded machine that a
+// fast source's period cannot (at 50 Hz 2.5 periods are only 50 ms).
 struct FreshnessLimits {
+  static constexpr double kDefaultPeriods = 2.5;
+  static constexpr double kDefaultAllowanceS = 0.1;
+  static constexpr double kOutageIntervals = 8.0;
+  static constexpr double kIntervalWeight = 0.1;  // of each new interval in the running mean
+  double periods = kDefaultPeriods;
+  double allowance_s = kDefaultAllowanceS;
   std::array<std::optional<double>, kValueCount> limit_s{};
+  std::array<std::optional<double>, kProtocolCount> protocol_limit_s{};
   void set(ValueId id, double seconds) { limit_s[index_of(id)] = seconds; }
+  void set(Protocol p, double seconds) { protocol_limit_s[static_cast<std::size_t>(p)] = seconds; }
 };
 
 struct Sample {
@@ -86,6 +108,7 @@ struct SourceCounters {
   std::uint64_t range_errors = 0;    // values published as invalid by the range check (one per value)
   std::uint64_t position_jumps = 0;  // fixes stored invalid by the position rate check
   std::uint64_t position_reacquired = 0;  // jumps confirmed by kPositionConfirmFixes consistent fixes
+  std::uint64_t magnetic_unconverted = 0;  // magnetic headings published invalid: no position (or date) for the model
   std::uint64_t drops = 0;           // lost before decoding (queue overflow, kernel buffer)
   std::uint64_t sequence_gaps = 0;   // messages missing according to a sequence counter
   std::uint64_t sequence_repeats = 0;
@@ -178,13 +201,13 @@ class StateStore {
   void count_message(SourceId source, TimePoint receive_time);
   void count_error(SourceId source, DecodeError kind);
   void count_range_errors(SourceId source, std::uint64_t values);
+  void count_magnetic_unconverted(SourceId source);
   void count_drops(SourceId source, std::uint64_t n);
   void count_sequence(SourceId source, std::uint64_t gaps, std::uint64_t repeats);
 
   // Not const: choosing a value's source records the choice (switch counts).
-  StateSnapshot snapshot(TimePoint now);
+  StateSnapshot snapshot(TimePoint now);  // ValueSnapshot::freshness_limit_s: each value's limit
 
-  double freshness_limit_s(ValueId id, SourceId source) const;
 
  private:
   struct Slot {
@@ -194,6 +217,7 @@ class StateStore {
     TimePoint receive_time{};
     std::optional<TimePoint> source_time;
     bool held_by_position_check = false;  // stored invalid by the rate check, not by its source
+    double interval_s = 0.0;  // running mean of this source's receive intervals for the value; 0 = none yet
   };
   struct Fix {
     double lat_deg = 0.0, lon_deg = 0.0;
@@ -218,6 +242,10 @@ class StateStore {
   };
 
   void store_sample(SourceId source, const Sample& s, TimePoint receive_time, bool held = false);
+  // FreshnessLimits' rule for one value of one source (under the lock).
+  double freshness_limit_s(ValueId id, SourceId source) const;
+  // The source's declared period, else the value's.
+  double nominal_period_s(ValueId id, SourceId source) const;
   // The rate check of one fix; true: plausible (or confirmed), store it valid.
   bool check_fix(Source& src, double lat_deg, double lon_deg, TimePoint t);
 
