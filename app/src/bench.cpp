@@ -134,7 +134,7 @@ Result<BenchRun> bench_one(const sim::Scenario& sc, const display::RenderProfile
   dl.decode = false;
   dl.queue_capacity = 1 << 16;
   dl.socket_receive_buffer_bytes = 4 << 20;  // a weather product arrives as a burst
-  datalink::StateStore store;
+  datalink::StateStore store(cfg.datalink.freshness);
   std::vector<std::unique_ptr<datalink::Ingest>> ingests;
   Arrivals arrivals;
   dl.tap = [&ingests, &arrivals](const datalink::Packet& p) {
@@ -148,7 +148,7 @@ Result<BenchRun> bench_one(const sim::Scenario& sc, const display::RenderProfile
   for (std::size_t i = 0; i < protocols.size(); ++i) {
     const datalink::SourceId id = store.add_source({channel_name(protocols[i], std::to_string(ports[i])),
                                                     datalink::default_priority(protocols[i]),
-                                                    sim::expected_period_s(sc, protocols[i])});
+                                                    sim::expected_period_s(sc, protocols[i]), protocols[i]});
     ingests.push_back(std::make_unique<datalink::Ingest>(store, protocols[i], id));
     auto sender = datalink::UdpSender::open("127.0.0.1", ports[i]);
     if (!sender) return sender.error();

@@ -260,7 +260,7 @@ int command_run(const app::Config& cfg) {
     options.horizontal_fov_deg = live.view.horizontal_fov_deg;
     camera.set_options(options);
   };
-  datalink::StateStore store;
+  datalink::StateStore store(cfg.datalink.freshness);
   // [datalink]: decoded messages go into the store on the datalink's own threads.
   std::unique_ptr<datalink::Datalink> link;
   if (cfg.datalink.enabled()) {

@@ -241,6 +241,46 @@ ConfigField endpoint_list(const std::string& key, const std::string& help, std::
   return f;
 }
 
+// A freshness limit in seconds that may be left to the derived rule: 0 = unset.
+template <typename Member>
+ConfigField optional_limit(std::string section, std::string key, std::string help, Member member) {
+  ConfigField f = describe(std::move(section), std::move(key), "", std::move(help), ConfigField::Type::kNumber,
+                           "seconds, a number in [0, 3600] (0 = the derived limit)");
+  f.set = [member](Config& cfg, const std::string& text, std::string& why) {
+    double v = 0.0;
+    if (!parse_double(text, v) || v < 0.0 || v > 3600.0) {
+      why = "got '" + text + "'";
+      return false;
+    }
+    member(cfg) = v > 0.0 ? std::optional<double>(v) : std::nullopt;
+    return true;
+  };
+  f.get = [member](const Config& cfg) { return format_double(member(cfg).value_or(0.0)); };
+  return f;
+}
+
+// [datalink.freshness] and its per-source / per-value tables (FreshnessLimits).
+void add_freshness_fields(std::vector<ConfigField>& f) {
+  auto fr = [](auto& c) -> auto& { return c.datalink.freshness; };
+  f.push_back(number("datalink.freshness", "periods", "", 1.0, 100.0,
+                     "a valid value is held, then stale after this many of its periods (nominal or as received) ...",
+                     [fr](auto& c) -> auto& { return fr(c).periods; }));
+  f.push_back(number("datalink.freshness", "allowance_s", "", 0.0, 60.0, "... plus this many seconds (scheduling jitter)",
+                     [fr](auto& c) -> auto& { return fr(c).allowance_s; }));
+  for (const datalink::ProtocolInfo& p : datalink::protocols()) {
+    const std::size_t i = static_cast<std::size_t>(p.protocol);
+    f.push_back(optional_limit("datalink.freshness.sources", std::string(p.name),
+                               "stale limit of every value from a " + std::string(p.name) + " source",
+                               [fr, i](auto& c) -> auto& { return fr(c).protocol_limit_s[i]; }));
+  }
+  for (std::size_t i = 0; i < datalink::kValueCount; ++i) {
+    const auto& info = datalink::value_info(datalink::value_at(i));
+    f.push_back(optional_limit("datalink.freshness.values", std::string(info.name),
+                               "stale limit of " + std::string(info.name) + " from any source (wins over sources)",
+                               [fr, i](auto& c) -> auto& { return fr(c).limit_s[i]; }));
+  }
+}
+
 // A list of distinct names from `known`, in order (the pass order, the degrade steps).
 template <typename Member>
 ConfigField name_list(std::string section, std::string key, std::string flag, std::string help, std::string expected,
@@ -409,6 +449,7 @@ void add_render_fields(std::vector<ConfigField>& f) {
                             protocol_names_for(true), [](auto& c) -> auto& { return c.datalink.can; }));
   f.push_back(text("datalink", "bind", "bind", "local address of the UDP endpoints (:: = all IPv6 and IPv4)",
                    [](auto& c) -> auto& { return c.datalink.bind; }));
+  add_freshness_fields(f);
   // [discretes]
   f.push_back(boolean("discretes", "enabled", "", "use GPIO discretes (libgpiod)",
                       [](auto& c) -> auto& { return c.discretes.enabled; }));
@@ -807,6 +848,41 @@ const std::vector<ConfigField>& config_fields() {
   return fields;
 }
 
+namespace {
+
+bool is_section(const std::string& section) {
+  return std::any_of(config_fields().begin(), config_fields().end(), [&](const ConfigField& f) { return f.section == section; });
+}
+
+// One table's keys; a sub-table that is a section of its own ([datalink.freshness]) recursively.
+Status load_table(const toml::table& table, const std::string& section, const std::string& name, Config& next) {
+  for (const auto& [key_key, node] : table) {
+    const std::string key(key_key.str());
+    if (const auto* sub = node.as_table(); sub != nullptr && is_section(section + "." + key)) {
+      if (Status s = load_table(*sub, section + "." + key, name, next); !s) return s;
+      continue;
+    }
+    const ConfigField* field = nullptr;
+    for (const auto& f : config_fields()) {
+      if (f.section == section && f.key == key) field = &f;
+    }
+    if (field == nullptr) {
+      return make_error(ErrorCode::kConfig, name + ": unknown key '" + section + "." + key + "'");
+    }
+    bool ok = false;
+    const std::string value = node_text(node, ok);
+    std::string why;
+    if (!ok || !type_matches(*field, node) || !field->set(next, value, why)) {
+      return make_error(ErrorCode::kConfig, name + ": " + section + "." + key + ": expected " +
+                                                field->expected + (why.empty() ? "" : ", " + why));
+    }
+    next.given_keys.push_back(section + "." + key);
+  }
+  return {};
+}
+
+}  // namespace
+
 Status load_config_text(const std::string& text, const std::string& name, Config& cfg) {
   toml::table root;
   try {
@@ -825,24 +901,7 @@ Status load_config_text(const std::string& text, const std::string& name, Config
       return make_error(ErrorCode::kConfig, name + ": top-level key '" + section +
                                                 "' is not a table; expected one of " + section_list());
     }
-    for (const auto& [key_key, node] : *table) {
-      const std::string key(key_key.str());
-      const ConfigField* field = nullptr;
-      for (const auto& f : config_fields()) {
-        if (f.section == section && f.key == key) field = &f;
-      }
-      if (field == nullptr) {
-        return make_error(ErrorCode::kConfig, name + ": unknown key '" + section + "." + key + "'");
-      }
-      bool ok = false;
-      const std::string value = node_text(node, ok);
-      std::string why;
-      if (!ok || !type_matches(*field, node) || !field->set(next, value, why)) {
-        return make_error(ErrorCode::kConfig, name + ": " + section + "." + key + ": expected " +
-                                                  field->expected + (why.empty() ? "" : ", " + why));
-      }
-      next.given_keys.push_back(section + "." + key);
-    }
+    if (Status s = load_table(*table, section, name, next); !s) return s;
   }
   // A restore threshold at or over the shed one would shed and restore in turn.
   if (next.degrade.restore_below >= next.degrade.shed_above) {

@@ -67,7 +67,7 @@ int run_monitor(const MonitorOptions& o) {
       std::fprintf(stderr, "svs monitor: %s\n", reader.error().message.c_str());
       return 1;
     }
-    const auto src = store.add_source({std::string(to_string(*proto)) + ":" + path, datalink::default_priority(*proto), 0.0});
+    const auto src = store.add_source({std::string(to_string(*proto)) + ":" + path, datalink::default_priority(*proto), 0.0, *proto});
     datalink::Ingest ingest(store, *proto, src);
     while (auto rec = reader->next()) {
       if (!rec->ok()) {

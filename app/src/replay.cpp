@@ -142,7 +142,7 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   dl.socket_receive_buffer_bytes = 4 << 20;
   Inbox inbox;
   dl.tap = [&inbox](const datalink::Packet& p) { inbox.push(p); };
-  datalink::StateStore store;
+  datalink::StateStore store(options.display.datalink.freshness);
   auto link = datalink::Datalink::start(dl, store);
   if (!link) return link.error();
   const std::vector<std::uint16_t> ports = (*link)->udp_ports();
@@ -162,7 +162,7 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
     }
     const std::string where = can ? options.can_interface : std::to_string(ports[i]);
     const datalink::SourceId id = store.add_source({channel_name(ch.protocol, where), datalink::default_priority(ch.protocol),
-                                                    sim::expected_period_s(sc, ch.protocol)});
+                                                    sim::expected_period_s(sc, ch.protocol), ch.protocol});
     ch.ingest = std::make_unique<datalink::Ingest>(store, ch.protocol, id);
     channels.push_back(std::move(ch));
   }

@@ -141,3 +141,54 @@ tau_cap_px = 3.0
   EXPECT_NE(s.error().message.find("must be below degrade.shed_above"), std::string::npos) << s.error().message;
   EXPECT_EQ(cfg.degrade.order, (std::vector<std::string>{"volumetric", "dof", "tau"}));  // nothing half-applied
 }
+
+TEST(Config, DatalinkFreshnessPerSourceAndPerValue) {
+  Config cfg;
+  const Status s = load_config_text(R"(
+[datalink]
+udp = ["fgfs:5500"]
+[datalink.freshness]
+periods = 3
+allowance_s = 0.25
+[datalink.freshness.sources]
+fgfs-native = 0.5
+gdl90 = 4.0
+[datalink.freshness.values]
+radio_height = 0.75
+)", "fresh.toml", cfg);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  const auto& f = cfg.datalink.freshness;
+  EXPECT_DOUBLE_EQ(f.periods, 3.0);
+  EXPECT_DOUBLE_EQ(f.allowance_s, 0.25);
+  EXPECT_EQ(f.protocol_limit_s[static_cast<std::size_t>(svs::datalink::Protocol::kFlightGearNative)], 0.5);
+  EXPECT_EQ(f.protocol_limit_s[static_cast<std::size_t>(svs::datalink::Protocol::kGdl90)], 4.0);
+  EXPECT_FALSE(f.protocol_limit_s[static_cast<std::size_t>(svs::datalink::Protocol::kXPlane)].has_value());
+  EXPECT_EQ(f.limit_s[svs::datalink::index_of(svs::datalink::ValueId::kRadioHeight)], 0.75);
+  EXPECT_FALSE(f.limit_s[svs::datalink::index_of(svs::datalink::ValueId::kPitch)].has_value());
+  EXPECT_EQ(cfg.datalink.udp.size(), 1u);
+
+  // Saved and loaded back: the same limits; 0 leaves a limit derived.
+  Config again;
+  ASSERT_TRUE(load_config_text(config_to_toml(cfg), "saved.toml", again).ok());
+  EXPECT_EQ(again.datalink.freshness.protocol_limit_s, f.protocol_limit_s);
+  EXPECT_EQ(again.datalink.freshness.limit_s, f.limit_s);
+  EXPECT_TRUE(set_config_value(again, "datalink.freshness.values.radio_height", "0").ok());
+  EXPECT_FALSE(again.datalink.freshness.limit_s[svs::datalink::index_of(svs::datalink::ValueId::kRadioHeight)]);
+}
+
+TEST(Config, DatalinkFreshnessRejectsBadKeysAndValues) {
+  Config cfg;
+  Status s = load_config_text("[datalink.freshness.sources]\nxplane11 = 1.0\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("unknown key 'datalink.freshness.sources.xplane11'"), std::string::npos)
+      << s.error().message;
+  s = load_config_text("[datalink.freshness.values]\npitch = -1\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("datalink.freshness.values.pitch: expected seconds"), std::string::npos)
+      << s.error().message;
+  s = load_config_text("[datalink.freshness]\nperiods = 0.5\n", "bad.toml", cfg);
+  EXPECT_FALSE(s.ok());
+  s = load_config_text("[datalink.fresh]\nperiods = 2\n", "bad.toml", cfg);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.error().message.find("unknown key 'datalink.fresh'"), std::string::npos) << s.error().message;
+}

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "svs/core/result.h"
+#include "svs/datalink/state_store.h"
 #include "svs/display/camera.h"
 #include "svs/display/degrade.h"
 #include "svs/display/display_health.h"
@@ -58,6 +59,7 @@ struct DatalinkSettings {
   std::vector<std::string> udp;  // "xplane:49003", "gdl90:4000", "weather:4010"
   std::vector<std::string> can;  // "canaerospace:can0"
   std::string bind = "::";      // local address of the UDP endpoints
+  datalink::FreshnessLimits freshness;  // [datalink.freshness]: when a held value becomes stale
   bool enabled() const { return !udp.empty() || !can.empty(); }
 };
 
