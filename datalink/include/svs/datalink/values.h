@@ -48,7 +48,7 @@ enum class Normalise : std::uint8_t {
 struct ValueInfo {
   std::string_view name;       // snake_case, used in JSON and config
   std::string_view unit;
-  double expected_period_s;    // nominal update period; default freshness = 2x
+  double expected_period_s;    // nominal update period; the default freshness limit derives from it (FreshnessLimits, state_store.h)
   double min;                  // plausible range, inclusive; outside -> invalid
   double max;
   Normalise normalise = Normalise::kNone;

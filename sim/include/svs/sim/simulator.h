@@ -28,7 +28,7 @@ namespace svs::sim {
 
 // The nominal update period of what one protocol carries in this scenario:
 // the slowest of its state-carrying streams (the receiving StateStore's
-// per-source freshness is twice this). 0 when the scenario does not use it.
+// per-source freshness limit derives from it: 2.5 x + 0.1 s by default). 0 when the scenario does not use it.
 double expected_period_s(const Scenario& scenario, datalink::Protocol protocol);
 
 // One message to send: a UDP payload, or a CAN frame.
