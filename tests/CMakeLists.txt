@@ -16,12 +16,17 @@ target_link_libraries(svs_test_common INTERFACE GTest::gtest GTest::gtest_main s
 set(SVS_TEST_CACHE_DIR "${CMAKE_BINARY_DIR}/terrain-cache")
 
 # svs_add_test(name SOURCES ... LIBS ...) — one gtest binary, tests discovered by ctest.
+# RESOURCE_LOCK name: its tests never run beside others holding the same lock.
 function(svs_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "RESOURCE_LOCK" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE svs_test_common ${T_LIBS})
+  set(lock)
+  if(T_RESOURCE_LOCK)
+    set(lock RESOURCE_LOCK ${T_RESOURCE_LOCK})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "SVS_CACHE_DIR=${SVS_TEST_CACHE_DIR}")
+                       PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "SVS_CACHE_DIR=${SVS_TEST_CACHE_DIR}" ${lock})
 endfunction()
 
 # The same cache for the script tests (add_test) of the calling folder: call

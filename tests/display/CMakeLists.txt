@@ -4,7 +4,7 @@ svs_add_test(test_display SOURCES test_frame_clock.cpp test_camera.cpp test_shad
   LIBS svs::display svs::shaders LABELS display)
 
 # Real GL through headless EGL (Mesa llvmpipe) and an X11 window (Xvfb).
-svs_add_test(test_display_gl SOURCES test_gl_shaders.cpp test_golden_kauai.cpp test_x11_window.cpp
+svs_add_test(test_display_gl SOURCES test_gl_shaders.cpp test_golden_kauai.cpp
 test_rendering_methods.cpp test_lod_renderer.cpp test_pfd_render.cpp test_fused_source.cpp
   test_sea_and_depth.cpp test_skyline.cpp
   LIBS svs::display svs::app svs::shaders svs::terrain svs::symbology svs_openimageio PkgConfig::X11 PkgConfig::GLES LABELS "display;gl")
@@ -22,9 +22,14 @@ target_include_directories(test_trajectory_gl PRIVATE ${CMAKE_SOURCE_DIR}/displa
 svs_add_test(test_display_weather SOURCES test_weather_render.cpp
   LIBS svs::display svs::app svs::sim_weather svs::datalink svs_openimageio LABELS "display;gl")
 
-# The interactive window end to end: svs run --window under Xvfb, keys from xdotool.
-svs_add_test(test_interactive_window SOURCES test_interactive_window.cpp
-  LIBS svs::display svs_openimageio PkgConfig::X11 LABELS "display;gl;cli")
+# Windows on the X server (Xvfb): the presented frame against the headless
+# render, and the interactive window end to end (svs run --window, keys from
+# xdotool). They read their window's pixels back, so no two run at once (a
+# window over another's would change what the other reads).
+svs_add_test(test_interactive_window SOURCES test_interactive_window.cpp test_x11_window.cpp
+  LIBS svs::display svs::app svs::terrain svs::symbology svs_openimageio PkgConfig::X11 PkgConfig::GLES
+  LABELS "display;gl;cli" RESOURCE_LOCK x11_display)
+target_include_directories(test_interactive_window PRIVATE ${CMAKE_SOURCE_DIR}/display/src)
 target_compile_definitions(test_interactive_window PRIVATE SVS_BINARY="$<TARGET_FILE:svs>")
 add_dependencies(test_interactive_window svs)
 
@@ -56,7 +61,7 @@ set_tests_properties(Svs.NamesMissingEglDisplay PROPERTIES LABELS cli
 add_test(NAME Svs.RunsInAnX11Window COMMAND sh -c
   "if [ -z \"$DISPLAY\" ]; then [ \"$CI\" = true ] && exit 1; exit 77; fi; exec \"$0\" run --window --frames 10 --capture-every 0 --out-dir \"$1\""
   $<TARGET_FILE:svs> ${svs_cli_dir}/window)
-set_tests_properties(Svs.RunsInAnX11Window PROPERTIES LABELS cli SKIP_RETURN_CODE 77
+set_tests_properties(Svs.RunsInAnX11Window PROPERTIES LABELS cli SKIP_RETURN_CODE 77 RESOURCE_LOCK x11_display
   PASS_REGULAR_EXPRESSION "X11 window.*frames 10 \\| p50")
 # docs/config.md's key table is what the program says it accepts.
 add_test(NAME Svs.ConfigReferenceMatchesDocs
