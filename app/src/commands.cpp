@@ -85,6 +85,7 @@ Result<display::RenderStats> capture(display::Renderer& renderer, display::Frame
   display_state.below_terrain = below_terrain;
   view.draw_terrain = view.draw_terrain && !below_terrain;
   add_display_state(state, display_state);
+  state.terrain_removed = !view.draw_terrain;
   symbology::Overlay overlay = font != nullptr ? pfd_overlay(camera, state, *font) : symbology::Overlay{};
   view.overlay = &overlay;
   auto stats = render_complete(renderer, view);

@@ -167,9 +167,13 @@ Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const 
   if (in.pose) place_eye(*in.pose);
   keep_mesh_around_eye();
   add_display_state(out.inputs.pfd, state_);  // again: leaving or regaining the terrain shows from this frame
+  // One rule for every cause (symbology::svs_available: attitude, heading,
+  // position, below the terrain) plus the SVS switch; without the terrain the
+  // overlay draws the blue-over-brown attitude background.
+  out.terrain_drawn = in.pose.has_value() && frame.svs_enabled && symbology::svs_available(in.pfd);
+  out.inputs.pfd.terrain_removed = !out.terrain_drawn;
   const symbology::Overlay overlay = pfd_overlay(camera_, in.pfd, font_);
   out.inputs_done = Clock::now();
-  out.terrain_drawn = in.pose.has_value() && frame.svs_enabled && !state_.below_terrain;
   auto stats = renderer_.render(view(&overlay, out.terrain_drawn, frame.profile));
   if (!stats) return stats.error();
   out.submitted = Clock::now();

@@ -20,6 +20,9 @@ constexpr Rgba kRed{1.0f, 0.1f, 0.1f, 1.0f};
 constexpr Rgba kAircraft{1.0f, 0.85f, 0.1f, 1.0f};
 constexpr Rgba kTapeBackground{0.05f, 0.05f, 0.08f, 0.55f};
 constexpr Rgba kReadoutBackground{0.0f, 0.0f, 0.0f, 1.0f};
+// The attitude background without the synthetic terrain (a conventional PFD's).
+constexpr Rgba kReversionSky{0.10f, 0.38f, 0.78f, 1.0f};
+constexpr Rgba kReversionGround{0.45f, 0.29f, 0.13f, 1.0f};
 
 std::string format(const char* fmt, double v) {
   char buf[32];
@@ -120,6 +123,28 @@ Point conformal(const PfdView& v, const PfdLayout& l, double pitch_deg, double r
 }
 
 bool show(const PfdState& s, Decluttered symbol) { return shown(symbol, s.declutter); }
+
+// Blue over brown, split at the conformal horizon, over the whole display:
+// two half-planes as quads reaching past every corner at any roll. The
+// horizon's offset is clamped so that near ±90° pitch one colour fills the view.
+void draw_reversion_background(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayout& l) {
+  const double reach = 4.0 * std::max(v.width_px, v.height_px);
+  const double phi = s.roll_deg.value * units::kDeg;
+  const double dx = std::cos(phi), dy = -std::sin(phi);  // along the horizon
+  const double nx = std::sin(phi), ny = std::cos(phi);   // towards the ground
+  const double off = std::clamp(v.pixels_per_radian * std::tan(s.pitch_deg.value * units::kDeg), -reach, reach);
+  const auto at = [&](double along, double down) {
+    return Point{static_cast<float>(l.centre.x + (off + down) * nx + along * dx),
+                 static_cast<float>(l.centre.y + (off + down) * ny + along * dy)};
+  };
+  const Point a = at(-reach, 0.0), b = at(reach, 0.0);
+  const Point a_sky = at(-reach, -2.0 * reach), b_sky = at(reach, -2.0 * reach);
+  const Point a_ground = at(-reach, 2.0 * reach), b_ground = at(reach, 2.0 * reach);
+  c.triangle(kReversionSky, a, b, b_sky);
+  c.triangle(kReversionSky, a, b_sky, a_sky);
+  c.triangle(kReversionGround, a, b, b_ground);
+  c.triangle(kReversionGround, a, b_ground, a_ground);
+}
 
 void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayout& l) {
   const float u = l.unit;
@@ -437,6 +462,10 @@ Validity attitude_validity(const PfdState& s) {
 
 }  // namespace
 
+bool svs_available(const PfdState& s) {
+  return attitude_good(s) && s.heading_deg.good() && s.position == Validity::kValid && !s.below_terrain;
+}
+
 PfdLayout pfd_layout(const PfdView& view) {
   PfdLayout l;
   const float w = static_cast<float>(view.width_px), h = static_cast<float>(view.height_px);
@@ -469,8 +498,7 @@ std::vector<std::string> pfd_flags(const PfdState& s) {
   if (!s.altitude_ft.good()) flags.push_back(flag_for("ALT", s.altitude_ft.validity));
   if (!s.vs_fpm.good()) flags.push_back(flag_for("VS", s.vs_fpm.validity));
   if (s.position != Validity::kValid) flags.push_back(flag_for("GPS", s.position));
-  const bool svs = attitude_good(s) && s.position == Validity::kValid && !s.below_terrain;
-  if (!svs) flags.emplace_back("SVS UNAVAILABLE");
+  if (!svs_available(s)) flags.emplace_back("SVS UNAVAILABLE");
   else if (s.terrain_unavailable) flags.emplace_back("TERRAIN UNAVAILABLE");  // moot once the terrain is removed
   else if (s.terrain_partial) flags.emplace_back("TERRAIN PARTIAL");
   if (s.below_terrain) flags.emplace_back("BELOW TERRAIN");
@@ -553,6 +581,7 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
   const float u = l.unit;
   Canvas c(font, u);
 
+  if (attitude_good(s) && s.terrain_removed) draw_reversion_background(c, s, view, l);  // first: under everything
   if (attitude_good(s)) {
     draw_attitude(c, s, view, l);
     if (auto fpm = flight_path_marker(s, view)) draw_fpm(c, *fpm, u);
@@ -610,7 +639,7 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
   if (!s.modes.empty()) draw_modes(c, s, l);
   if (s.marker != MarkerBeacon::kNone) draw_marker(c, s.marker, l.marker);
 
-  if (!attitude_good(s) || s.position != Validity::kValid || s.below_terrain) {
+  if (!svs_available(s)) {
     const float y = (l.svs_flag.y0 + l.svs_flag.y1) / 2.0f;
     c.flag("SVS UNAVAILABLE", kAmber, l.centre.x, y);
     if (s.below_terrain) c.flag("BELOW TERRAIN", kAmber, l.centre.x, y + 34.0f * u, 0.9f);  // why

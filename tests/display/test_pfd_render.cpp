@@ -13,7 +13,9 @@
 
 #include "image_compare.h"
 #include "render_fixture.h"
+#include "svs/core/units.h"
 #include "svs/display/platform.h"
+#include "svs/symbology/attitude.h"
 #include "svs/symbology/pfd.h"
 
 using namespace svs;
@@ -92,7 +94,7 @@ class PfdRender : public ::testing::Test {
   }
 
   // Renders the state over the Kauai terrain; the terrain is removed, as svs run
-  // does, when attitude or position is not good.
+  // does, when svs_available() says so (attitude, heading, position, below it).
   display::Image render(const PfdState& s, const display::AircraftPose& pose = kauai_pose()) {
     static const auto scene = load_kauai(120000);
     EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().message);
@@ -107,8 +109,11 @@ class PfdRender : public ::testing::Test {
     camera.set_viewport(kWidth, kHeight);
     camera.set_pose(pose);
     const PfdView view{kWidth, kHeight, camera.pixels_per_radian()};
-    const Overlay overlay = make_pfd_overlay(s, view, *font_);
-    const bool terrain = s.pitch_deg.good() && s.roll_deg.good() && s.position == Validity::kValid;
+    // As the frame loop decides: without the terrain, the blue-over-brown background.
+    const bool terrain = svs_available(s);
+    PfdState shown = s;
+    shown.terrain_removed = !terrain;
+    const Overlay overlay = make_pfd_overlay(shown, view, *font_);
     auto stats = renderer_->render({.camera = &camera, .overlay = &overlay, .draw_terrain = terrain});
     EXPECT_TRUE(stats.ok()) << (stats.ok() ? "" : stats.error().message);
     renderer_->finish();
@@ -179,6 +184,51 @@ TEST_F(PfdRender, RedCrossCoversTheAttitudeAreaWhenAttitudeFails) {
   EXPECT_GT(red_along(failed, {a.x0, a.y1}, {a.x1, a.y0}), 0.9);
   const display::Image good = render(level_flight());
   EXPECT_LT(red_along(good, {a.x0, a.y0}, {a.x1, a.y1}), 0.1);
+}
+
+// Every cause that removes the terrain: SVS UNAVAILABLE, and with a good
+// attitude the blue-over-brown background split at the conformal horizon
+// (a conventional PFD's), not black. Without attitude there is no horizon to
+// draw: black, under the red cross.
+TEST_F(PfdRender, TerrainRemovedLeavesBlueOverBrownAtTheConformalHorizon) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  const auto blue = [](const std::uint8_t* p) { return p[2] > 150 && p[2] > p[0] + 80; };
+  const auto brown = [](const std::uint8_t* p) { return p[0] > 90 && p[0] > p[2] + 50 && p[1] > p[2]; };
+  const auto black = [](const std::uint8_t* p) { return p[0] < 20 && p[1] < 20 && p[2] < 20; };
+  const std::vector<std::pair<std::string, std::function<void(PfdState&)>>> causes{
+      {"heading", [](PfdState& s) { s.heading_deg.validity = Validity::kFailed; }},
+      {"position", [](PfdState& s) { s.position = Validity::kStale; }},
+      {"below terrain", [](PfdState& s) { s.below_terrain = true; }},
+  };
+  const terrain::LocalFrame frame(terrain::Geodetic{22.10, -159.60, 0.0});
+  display::Camera camera(frame, nullptr);
+  camera.set_viewport(kWidth, kHeight);
+  const PfdView view{kWidth, kHeight, camera.pixels_per_radian()};
+  for (const auto& [name, cause] : causes) {
+    for (const double roll : {0.0, 30.0}) {
+      const PfdState s = with(level_flight(), [&](PfdState& st) {
+        cause(st);
+        st.roll_deg = valid(roll);
+      });
+      EXPECT_FALSE(svs_available(s)) << name;
+      const auto flags = pfd_flags(s);
+      EXPECT_NE(std::find(flags.begin(), flags.end(), "SVS UNAVAILABLE"), flags.end()) << name;
+      const display::Image image = render(s);
+      // 60 px above and below the horizon's point on the boresight's rolled vertical.
+      const AttitudeView attitude{s.pitch_deg.value, roll, view.pixels_per_radian, kWidth, kHeight, true};
+      const Point up = ladder_point(attitude, 60.0 / view.pixels_per_radian / units::kDeg, 90.0);
+      const Point down = ladder_point(attitude, -60.0 / view.pixels_per_radian / units::kDeg, 90.0);
+      const Box above{up.x - 3.0f, up.y - 3.0f, up.x + 3.0f, up.y + 3.0f};
+      const Box below{down.x - 3.0f, down.y - 3.0f, down.x + 3.0f, down.y + 3.0f};
+      EXPECT_EQ(count_in(image, above, blue), 36) << name << ", roll " << roll;
+      EXPECT_EQ(count_in(image, below, brown), 36) << name << ", roll " << roll;
+      const Box corner{0.0f, 0.0f, 6.0f, 6.0f};  // outside the attitude area too
+      EXPECT_EQ(count_in(image, corner, blue), 36) << name << ", roll " << roll;
+    }
+  }
+  const display::Image no_attitude = render(with(level_flight(), [](PfdState& s) { s.pitch_deg.validity = Validity::kFailed; }));
+  const Box left_of_centre{kWidth / 2.0f - 150.0f, kHeight / 2.0f + 20.0f, kWidth / 2.0f - 130.0f, kHeight / 2.0f + 40.0f};
+  EXPECT_EQ(count_in(no_attitude, left_of_centre, black), 400);
 }
 
 TEST_F(PfdRender, FlightPathMarkerAbsentBelow30KnotsAndPresentAbove) {

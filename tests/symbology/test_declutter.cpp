@@ -113,16 +113,21 @@ TEST(Declutter, EachLevelDrawsLessButKeepsTheReadoutsFlagsAndApproachGuidance) {
 TEST(Declutter, MinimalStillShowsEveryFailureFlag) {
   PfdState s = busy();
   s.declutter = Declutter::kMinimal;
-  s.heading_deg.validity = Validity::kFailed;
+  s.ias_kt.validity = Validity::kFailed;
   s.altitude_ft.validity = Validity::kStale;
   s.display_degraded = true;
   s.terrain_unavailable = true;
   const Overlay o = make_pfd_overlay(s, kView, font());
   const PfdLayout l = pfd_layout(kView);
-  EXPECT_EQ(glyphs_in(o, l.heading_tape), 7u);    // HDG FAIL (spaces are no glyphs)
+  EXPECT_EQ(glyphs_in(o, l.speed_tape), 7u);      // IAS FAIL (spaces are no glyphs)
   EXPECT_EQ(glyphs_in(o, l.altitude_tape), 8u);   // ALT STALE
   EXPECT_EQ(glyphs_in(o, l.display_flag), 7u);    // DISPLAY
   EXPECT_GE(glyphs_in(o, l.terrain_flag), 18u);   // TERRAIN UNAVAILABLE
+  // A heading failure removes the terrain: HDG FAIL and SVS UNAVAILABLE, also at minimal.
+  s.heading_deg.validity = Validity::kFailed;
+  const Overlay no_heading = make_pfd_overlay(s, kView, font());
+  EXPECT_EQ(glyphs_in(no_heading, l.heading_tape), 7u);  // HDG FAIL
+  EXPECT_GE(glyphs_in(no_heading, l.svs_flag), 14u);     // SVS UNAVAILABLE
 }
 
 TEST(Declutter, ReducedDropsTheMinorLadderAndHeadingMarksMinimalTheWholeLadder) {

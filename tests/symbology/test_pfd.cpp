@@ -165,7 +165,8 @@ TEST(Pfd, EachFailedTapeIsCrossedAndNamed) {
     PfdState s = level_flight();
     (s.*c.field).validity = Validity::kFailed;
     EXPECT_TRUE(has_flag(s, c.flag)) << c.flag;
-    EXPECT_FALSE(has_flag(s, "SVS UNAVAILABLE")) << c.flag;
+    // The synthetic view needs the heading (not the air data): its loss is SVS UNAVAILABLE too.
+    EXPECT_EQ(has_flag(s, "SVS UNAVAILABLE"), c.field == &PfdState::heading_deg) << c.flag;
     const Overlay o = make_pfd_overlay(s, view(), font());
     EXPECT_TRUE(red_cross_over(o, c.box)) << c.flag;
     EXPECT_GE(glyphs_in(o, c.box, &kRed), 4u) << c.flag;  // the flag's letters sit on the tape

@@ -73,6 +73,11 @@ struct PfdState {
   // is wrong, the synthetic terrain is removed (SVS UNAVAILABLE, BELOW TERRAIN).
   bool below_terrain = false;
   bool display_degraded = false;         // frame deadlines missed N times in a row: DISPLAY caution
+  // The synthetic terrain is not drawn this frame, for whatever cause (a
+  // failed value, below the terrain, SVS switched off): with a good attitude
+  // the overlay draws the blue-over-brown attitude background instead, so the
+  // sky/ground cue never goes.
+  bool terrain_removed = false;
   Declutter declutter = Declutter::kFull;
 };
 
@@ -105,6 +110,11 @@ PfdLayout pfd_layout(const PfdView& view);
 
 // The annunciations the state calls for, e.g. "ATT FAIL", "GPS STALE", "SVS UNAVAILABLE".
 std::vector<std::string> pfd_flags(const PfdState& state);
+
+// Whether the values the synthetic view needs are good: attitude, heading,
+// position, and the aircraft above the terrain database. False: the terrain
+// is removed and SVS UNAVAILABLE shown (for each of these causes).
+bool svs_available(const PfdState& state);
 
 // Screen position of the flight path marker, or nothing when it must not be
 // shown (attitude, heading, track, FPA or ground speed not good, GS < 30 kt).
