@@ -59,7 +59,9 @@ OverlayCounts OverlayPass::draw(const symbology::Overlay& overlay, int width_px,
   OverlayCounts counts;
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Colour blended; the frame's alpha kept (opaque): a translucent tape
+  // background must not make the written PNG, or a composited window, see-through.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
 
   glUseProgram(program_.get());
   glUniform2f(u_viewport_, static_cast<float>(width_px), static_cast<float>(height_px));
