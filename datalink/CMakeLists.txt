@@ -22,6 +22,7 @@ add_library(svs_datalink
   src/canaerospace.cpp
   src/canfix.cpp
   src/xplane.cpp
+  src/xplane_rref.cpp
   src/flightgear.cpp
   src/flightgear_native.cpp
   src/weather.cpp

@@ -130,7 +130,7 @@ Result<BenchRun> bench_one(const sim::Scenario& sc, const display::RenderProfile
   // thread ingests (as Datalink's own decoding does) and then stamps the arrival.
   const std::vector<datalink::Protocol> protocols = scenario_protocols(sc);
   datalink::DatalinkConfig dl;
-  for (datalink::Protocol p : protocols) dl.udp.push_back({p, 0, "127.0.0.1", std::nullopt});
+  for (datalink::Protocol p : protocols) dl.udp.push_back({p, 0, "127.0.0.1", std::nullopt, std::nullopt});
   dl.decode = false;
   dl.queue_capacity = 1 << 16;
   dl.socket_receive_buffer_bytes = 4 << 20;  // a weather product arrives as a burst

@@ -128,7 +128,7 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   std::size_t can_protocols = 0;
   for (Protocol p : protocols) {
     if (datalink::is_can(p)) continue;
-    dl.udp.push_back({p, 0, "127.0.0.1", std::nullopt});
+    dl.udp.push_back({p, 0, "127.0.0.1", std::nullopt, std::nullopt});
     channel_protocol.push_back(p);
   }
   for (Protocol p : protocols) {

@@ -11,6 +11,7 @@
 #include "svs/datalink/gdl90.h"
 #include "svs/datalink/magnetic_model.h"
 #include "svs/datalink/xplane.h"
+#include "svs/datalink/xplane_rref.h"
 #include "svs/core/units.h"
 
 namespace svs::datalink {
@@ -118,9 +119,28 @@ void Ingest::datagram(std::span<const std::uint8_t> bytes, TimePoint rx) {
     }
     case Protocol::kFlightGear: flightgear(bytes, rx); return;
     case Protocol::kFlightGearNative: flightgear_native(bytes, rx); return;
+    case Protocol::kXPlaneRref: xplane_rref(bytes, rx); return;
     case Protocol::kCanAerospace:
     case Protocol::kCanFix: fail(DecodeError::kUnsupported); return;  // CAN protocol on a datagram source
   }
+}
+
+// X-Plane sends the subscribed datarefs in as many datagrams as it likes, each
+// with some of them: each publishes what it carries. An index we did not ask
+// for (a subscription of an earlier run) is counted once per datagram.
+void Ingest::xplane_rref(std::span<const std::uint8_t> bytes, TimePoint rx) {
+  auto x = xplane_rref_decode(bytes);
+  if (!x) return fail(x.error().kind);
+  if (x->unknown_indices) fail(DecodeError::kUnknownId);
+  Batch b;
+  for (std::size_t i = 0; i < kValueCount; ++i) {
+    const auto& v = x->values[i];
+    if (!v) continue;
+    if (value_at(i) == ValueId::kRadioHeight) b.add_height_above_ground(*v);
+    else b.add(value_at(i), *v);
+  }
+  if (b.n == 0) return;  // only unknown indices: nothing to publish, already counted
+  publish_checked(b.span(), rx);
 }
 
 void Ingest::flightgear(std::span<const std::uint8_t> bytes, TimePoint rx) {

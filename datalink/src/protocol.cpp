@@ -8,6 +8,7 @@
 #include "svs/datalink/gdl90.h"
 #include "svs/datalink/weather.h"
 #include "svs/datalink/xplane.h"
+#include "svs/datalink/xplane_rref.h"
 
 namespace svs::datalink {
 
@@ -28,6 +29,8 @@ constexpr ProtocolInfo kProtocols[] = {
     {Protocol::kCanFix, "canfix", {}, true, 0, 30, 0.0, "CAN-FIX (SocketCAN)"},
     {Protocol::kFlightGearNative, "fgfs-native", kFlightGearNativeAliases, false, kFlightGearNativeDefaultPort, 20,
      1.0 / 30.0, "FlightGear native FDM (FGNetFDM v24), also JSBSim's FLIGHTGEAR output"},
+    {Protocol::kXPlaneRref, "xplane-rref", {}, false, kXPlaneRrefDefaultPort, 20, 1.0 / kXPlaneRrefRateHz,
+     "X-Plane 11/12 dataref subscription (RREF): the display asks X-Plane for what it needs"},
 };
 static_assert(std::size(kProtocols) == kProtocolCount);
 

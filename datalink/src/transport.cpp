@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "bounded_queue.h"
+#include "svs/datalink/xplane_rref.h"
 
 namespace svs::datalink {
 
@@ -137,6 +138,43 @@ Result<Fd> open_udp(const UdpEndpoint& ep, int rcvbuf) {
   return s;
 }
 
+// The sockaddr bytes of host:port for a socket of this family (0: the host's
+// own). A dual-stack IPv6 socket reaches an IPv4 host at its v4-mapped address.
+Result<std::vector<std::uint8_t>> socket_address(const std::string& host, std::uint16_t port, int family) {
+  sockaddr_in a4{};
+  sockaddr_in6 a6{};
+  const auto bytes = [](const auto& sa) {
+    const auto* p = reinterpret_cast<const std::uint8_t*>(&sa);
+    return std::vector<std::uint8_t>(p, p + sizeof sa);
+  };
+  if (::inet_pton(AF_INET, host.c_str(), &a4.sin_addr) == 1) {
+    if (family == AF_INET6) {
+      a6.sin6_family = AF_INET6;
+      a6.sin6_port = htons(port);
+      a6.sin6_addr.s6_addr[10] = a6.sin6_addr.s6_addr[11] = 0xFF;
+      std::memcpy(&a6.sin6_addr.s6_addr[12], &a4.sin_addr, 4);
+      return bytes(a6);
+    }
+    a4.sin_family = AF_INET;
+    a4.sin_port = htons(port);
+    return bytes(a4);
+  }
+  if (::inet_pton(AF_INET6, host.c_str(), &a6.sin6_addr) == 1) {
+    if (family == AF_INET) return make_error(ErrorCode::kConfig, "'" + host + "' is IPv6, the socket IPv4 (bind :: to reach it)");
+    a6.sin6_family = AF_INET6;
+    a6.sin6_port = htons(port);
+    return bytes(a6);
+  }
+  return make_error(ErrorCode::kConfig, "'" + host + "' is not a numeric IPv4/IPv6 address");
+}
+
+int socket_family(int fd) {
+  sockaddr_storage ss{};
+  socklen_t len = sizeof ss;
+  if (::getsockname(fd, reinterpret_cast<sockaddr*>(&ss), &len) != 0) return AF_UNSPEC;
+  return ss.ss_family;
+}
+
 std::uint16_t bound_port(int fd) {
   sockaddr_storage ss{};
   socklen_t len = sizeof ss;
@@ -188,6 +226,9 @@ struct Datalink::Impl {
     std::unique_ptr<Ingest> ingest;
     std::uint32_t last_ovfl = 0;
     std::atomic<std::uint64_t> received{0}, queue_drops{0}, kernel_drops{0}, decoded{0};
+    std::vector<std::uint8_t> peer;  // sockaddr of UdpEndpoint::subscribe_to; empty: none
+    TimePoint next_request{};
+    std::atomic<std::uint64_t> requests_sent{0}, send_errors{0};
   };
 
   DatalinkConfig config;
@@ -334,12 +375,36 @@ struct Datalink::Impl {
     }
   }
 
+  // The subscription (frequency 0: its cancellation), from the channel's own
+  // socket so that the replies come back to it.
+  void send_requests(Channel& ch, std::int32_t frequency_hz) {
+    for (const auto& r : xplane_rref_subscription(frequency_hz)) {
+      const ssize_t n = ::sendto(ch.fd.fd, r.data(), r.size(), 0, reinterpret_cast<const sockaddr*>(ch.peer.data()),
+                                 static_cast<socklen_t>(ch.peer.size()));
+      if (n == static_cast<ssize_t>(r.size())) ch.requests_sent++;
+      else ch.send_errors++;
+    }
+  }
+
+  void send_due_requests() {
+    const TimePoint now = Clock::now();
+    const auto every = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(config.resubscribe_s));
+    for (const auto& ch : channels) {
+      if (ch->peer.empty() || now < ch->next_request) continue;
+      send_requests(*ch, kXPlaneRrefRateHz);
+      ch->next_request = now + every;
+    }
+  }
+
   void rx_loop() {
     std::vector<pollfd> fds;
     for (const auto& ch : channels) fds.push_back(pollfd{ch->fd.fd, POLLIN, 0});
     fds.push_back(pollfd{wake.fd, POLLIN, 0});
+    // Wake at least as often as a subscription falls due.
+    const int poll_ms = std::clamp(static_cast<int>(config.resubscribe_s * 1000.0), 1, 200);
     while (!stopping.load()) {
-      const int r = ::poll(fds.data(), fds.size(), 200);
+      send_due_requests();
+      const int r = ::poll(fds.data(), fds.size(), poll_ms);
       if (r < 0 && errno != EINTR) break;
       if (fds.back().revents & POLLIN) break;
       for (std::size_t i = 0; i + 1 < fds.size(); ++i) {
@@ -389,6 +454,14 @@ Result<std::unique_ptr<Datalink>> Datalink::start(DatalinkConfig config, StateSt
     ch->source = store.add_source({ch->name, ep.priority.value_or(default_priority(ep.protocol)),
                                    default_expected_period_s(ep.protocol), ep.protocol});
     ch->ingest = std::make_unique<Ingest>(store, ep.protocol, ch->source);
+    if (ep.subscribe_to) {
+      if (ep.protocol != Protocol::kXPlaneRref) {
+        return make_error(ErrorCode::kConfig, std::string("udp: ") + to_string(ep.protocol) + " is not subscribed to (only xplane-rref is)");
+      }
+      auto peer = socket_address(ep.subscribe_to->host, ep.subscribe_to->port, socket_family(ch->fd.fd));
+      if (!peer) return make_error(peer.error().code, "udp: " + ch->name + " subscribes at " + peer.error().message);
+      ch->peer = std::move(peer).value();
+    }
     impl->channels.push_back(std::move(ch));
   }
   for (const CanEndpoint& ep : config.can) {
@@ -422,6 +495,10 @@ void Datalink::stop() {
     (void)!::write(impl_->wake.fd, &one, sizeof one);
     if (impl_->rx_thread.joinable()) impl_->rx_thread.join();
     if (impl_->decode_thread.joinable()) impl_->decode_thread.join();
+    // A clean shutdown leaves X-Plane sending to no one.
+    for (const auto& ch : impl_->channels) {
+      if (!ch->peer.empty()) impl_->send_requests(*ch, 0);
+    }
   });
 }
 
@@ -445,7 +522,8 @@ std::vector<std::uint16_t> Datalink::udp_ports() const {
 std::vector<ChannelStats> Datalink::stats() const {
   std::vector<ChannelStats> out;
   for (const auto& ch : impl_->channels) {
-    out.push_back(ChannelStats{ch->name, ch->received.load(), ch->queue_drops.load(), ch->kernel_drops.load(), ch->decoded.load()});
+    out.push_back(ChannelStats{ch->name, ch->received.load(), ch->queue_drops.load(), ch->kernel_drops.load(), ch->decoded.load(),
+                               ch->requests_sent.load(), ch->send_errors.load()});
   }
   return out;
 }
@@ -457,26 +535,13 @@ std::vector<SourceId> Datalink::sources() const {
 }
 
 Result<UdpSender> UdpSender::open(const std::string& host, std::uint16_t port, bool broadcast) {
-  std::vector<std::uint8_t> addr;
-  int family = AF_INET;
-  sockaddr_in a4{};
-  sockaddr_in6 a6{};
-  if (::inet_pton(AF_INET, host.c_str(), &a4.sin_addr) == 1) {
-    a4.sin_family = AF_INET;
-    a4.sin_port = htons(port);
-    addr.assign(reinterpret_cast<const std::uint8_t*>(&a4), reinterpret_cast<const std::uint8_t*>(&a4) + sizeof a4);
-  } else if (::inet_pton(AF_INET6, host.c_str(), &a6.sin6_addr) == 1) {
-    family = AF_INET6;
-    a6.sin6_family = AF_INET6;
-    a6.sin6_port = htons(port);
-    addr.assign(reinterpret_cast<const std::uint8_t*>(&a6), reinterpret_cast<const std::uint8_t*>(&a6) + sizeof a6);
-  } else {
-    return make_error(ErrorCode::kConfig, "udp sender: '" + host + "' is not a numeric IPv4/IPv6 address");
-  }
+  auto addr = socket_address(host, port, AF_UNSPEC);
+  if (!addr) return make_error(addr.error().code, "udp sender: " + addr.error().message);
+  const int family = addr->size() == sizeof(sockaddr_in6) ? AF_INET6 : AF_INET;
   const int fd = ::socket(family, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd < 0) return make_error(ErrorCode::kPlatform, "udp sender: socket: " + errno_text());
   if (broadcast) set_opt(fd, SOL_SOCKET, SO_BROADCAST, 1);
-  return UdpSender(fd, std::move(addr));
+  return UdpSender(fd, std::move(addr).value());
 }
 
 UdpSender::UdpSender(UdpSender&& o) noexcept : fd_(o.fd_), addr_(std::move(o.addr_)) { o.fd_ = -1; }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "bytes.h"
+#include "xplane_packet.h"
 
 namespace svs::datalink {
 
@@ -13,7 +14,6 @@ using namespace detail;
 
 namespace {
 
-constexpr std::size_t kHeader = 5;
 constexpr std::size_t kRecord = 36;
 constexpr float kUnused = -999.0f;
 
@@ -28,16 +28,11 @@ void take(XPlaneData& x, std::optional<double>& out, float v) {
 }  // namespace
 
 Decoded<XPlaneData> xplane_decode(std::span<const std::uint8_t> d) {
-  if (d.size() < kHeader) return decode_failure(DecodeError::kTooShort, "x-plane: " + std::to_string(d.size()) + " bytes, header needs 5");
-  if (std::memcmp(d.data(), "DATA", 4) != 0) return decode_failure(DecodeError::kBadMagic, "x-plane: not a DATA packet");
-  const std::size_t body = d.size() - kHeader;
-  if (body == 0) return decode_failure(DecodeError::kTooShort, "x-plane: DATA packet without records");
-  if (body % kRecord != 0) {
-    return decode_failure(DecodeError::kBadLength, "x-plane: " + std::to_string(body) + " record bytes, not a multiple of 36");
-  }
-  if (body / kRecord > 140) return decode_failure(DecodeError::kTooLong, "x-plane: more than 140 records");
+  const auto records = xplane_items(d, "DATA", kRecord, "x-plane");
+  if (!records) return records.error();
+  if (*records > 140) return decode_failure(DecodeError::kTooLong, "x-plane: more than 140 records");
   XPlaneData x;
-  for (std::size_t off = kHeader; off < d.size(); off += kRecord) {
+  for (std::size_t off = kXPlaneHeader; off < d.size(); off += kRecord) {
     const std::int32_t index = static_cast<std::int32_t>(le32(&d[off]));
     std::array<float, 8> v{};
     for (std::size_t i = 0; i < 8; ++i) v[i] = f32(le32(&d[off + 4 + 4 * i]));

@@ -136,6 +136,7 @@ bool protocol_carries(datalink::Protocol p, StreamGroup g) {
     case Protocol::kFlightGearNative: return g == StreamGroup::kAll;
     case Protocol::kGdl90: return g == StreamGroup::kHeartbeat || g == StreamGroup::kOwnship || g == StreamGroup::kAhrs;
     case Protocol::kWeather: return g == StreamGroup::kWeather;
+    case Protocol::kXPlaneRref: return false;  // sent on subscription only, which a scenario's streams do not model
   }
   return false;
 }

@@ -372,6 +372,9 @@ void Simulator::emit(Stream& stream, double t, std::vector<Outgoing>& out) {
       for (auto& d : datalink::weather_encode_hazards(weather_->hazards(t, weather_sequence_++))) push_udp(std::move(d));
       return;
     }
+    case Protocol::kXPlaneRref:
+      assert(false && "scenario streams never carry xplane-rref (protocol_carries)");
+      return;
   }
 }
 

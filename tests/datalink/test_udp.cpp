@@ -32,7 +32,7 @@ std::unique_ptr<Datalink> start_or_fail(DatalinkConfig cfg, StateStore& store) {
 TEST(Udp, DeliversGdl90AndXPlaneOnTwoPortsAtOnce) {
   StateStore store;
   DatalinkConfig cfg;
-  cfg.udp = {{Protocol::kGdl90, 0, "127.0.0.1", {}}, {Protocol::kXPlane, 0, "127.0.0.1", {}}};
+  cfg.udp = {{Protocol::kGdl90, 0, "127.0.0.1", {}, {}}, {Protocol::kXPlane, 0, "127.0.0.1", {}, {}}};
   auto dl = start_or_fail(cfg, store);
   ASSERT_TRUE(dl);
   const auto ports = dl->udp_ports();
@@ -62,7 +62,7 @@ TEST(Udp, DeliversGdl90AndXPlaneOnTwoPortsAtOnce) {
 TEST(Udp, ReceivesIpv6AndIpv4OnADualStackSocket) {
   StateStore store;
   DatalinkConfig cfg;
-  cfg.udp = {{Protocol::kXPlane, 0, "::", {}}};
+  cfg.udp = {{Protocol::kXPlane, 0, "::", {}, {}}};
   auto dl = start_or_fail(cfg, store);
   ASSERT_TRUE(dl);
   const std::uint16_t port = dl->udp_ports()[0];
@@ -85,7 +85,7 @@ TEST(Udp, TapSeesAddressesAndKernelTimestamps) {
   std::mutex m;
   std::vector<Packet> seen;
   DatalinkConfig cfg;
-  cfg.udp = {{Protocol::kGdl90, 0, "127.0.0.1", {}}};
+  cfg.udp = {{Protocol::kGdl90, 0, "127.0.0.1", {}, {}}};
   cfg.tap = [&](const Packet& p) { std::lock_guard lock(m); seen.push_back(p); };
   auto dl = start_or_fail(cfg, store);
   ASSERT_TRUE(dl);
@@ -105,10 +105,10 @@ TEST(Udp, TapSeesAddressesAndKernelTimestamps) {
 TEST(Udp, RejectsBadBindAddressAndCanProtocolOnUdp) {
   StateStore store;
   DatalinkConfig bad;
-  bad.udp = {{Protocol::kGdl90, 0, "not-an-address", {}}};
+  bad.udp = {{Protocol::kGdl90, 0, "not-an-address", {}, {}}};
   EXPECT_FALSE(Datalink::start(bad, store).ok());
   DatalinkConfig can_on_udp;
-  can_on_udp.udp = {{Protocol::kCanFix, 0, "127.0.0.1", {}}};
+  can_on_udp.udp = {{Protocol::kCanFix, 0, "127.0.0.1", {}, {}}};
   EXPECT_FALSE(Datalink::start(can_on_udp, store).ok());
 }
 
@@ -119,7 +119,7 @@ TEST(Udp, RejectsBadBindAddressAndCanProtocolOnUdp) {
 TEST(Udp, FloodAtTenTimesNominalRateDropsNothingSilentlyAndStaysCurrent) {
   StateStore store;
   DatalinkConfig cfg;
-  cfg.udp = {{Protocol::kXPlane, 0, "127.0.0.1", {}}};
+  cfg.udp = {{Protocol::kXPlane, 0, "127.0.0.1", {}, {}}};
   auto dl = start_or_fail(cfg, store);
   ASSERT_TRUE(dl);
   auto tx = UdpSender::open("127.0.0.1", dl->udp_ports()[0]);
@@ -179,7 +179,7 @@ TEST(Udp, FloodAtTenTimesNominalRateDropsNothingSilentlyAndStaysCurrent) {
 TEST(Udp, OverloadWithTinyQueueCountsEveryDrop) {
   StateStore store;
   DatalinkConfig cfg;
-  cfg.udp = {{Protocol::kGdl90, 0, "127.0.0.1", {}}};
+  cfg.udp = {{Protocol::kGdl90, 0, "127.0.0.1", {}, {}}};
   cfg.queue_capacity = 4;
   cfg.socket_receive_buffer_bytes = 4096;
   auto dl = start_or_fail(cfg, store);

@@ -38,6 +38,7 @@ class Ingest {
   void weather(std::span<const std::uint8_t> bytes, TimePoint rx);
   void flightgear(std::span<const std::uint8_t> bytes, TimePoint rx);
   void flightgear_native(std::span<const std::uint8_t> bytes, TimePoint rx);
+  void xplane_rref(std::span<const std::uint8_t> bytes, TimePoint rx);
   // A heading the source calls magnetic, made true with the World Magnetic
   // Model at this source's last valid position (GDL 90 ownship); without one
   // it is published invalid and counted (magnetic_unconverted).

@@ -17,9 +17,11 @@ namespace svs::datalink {
 
 // kFlightGear: the generic protocol with sim/flightgear/svs.xml ("fgfs", alias
 // "flightgear"); kFlightGearNative: FGNetFDM v24, FlightGear's --native-fdm and
-// JSBSim's FLIGHTGEAR output ("fgfs-native", alias "native-fdm").
-enum class Protocol : std::uint8_t { kGdl90, kXPlane, kFlightGear, kWeather, kCanAerospace, kCanFix, kFlightGearNative };
-inline constexpr std::size_t kProtocolCount = 7;
+// JSBSim's FLIGHTGEAR output ("fgfs-native", alias "native-fdm"). kXPlaneRref:
+// X-Plane's dataref subscription, which the receiving endpoint asks for
+// (UdpEndpoint::subscribe_to).
+enum class Protocol : std::uint8_t { kGdl90, kXPlane, kFlightGear, kWeather, kCanAerospace, kCanFix, kFlightGearNative, kXPlaneRref };
+inline constexpr std::size_t kProtocolCount = 8;
 
 struct ProtocolInfo {
   Protocol protocol;

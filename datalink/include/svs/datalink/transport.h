@@ -26,11 +26,23 @@
 
 namespace svs::datalink {
 
+// A sender that must be asked for its data, and where it listens.
+struct UdpPeer {
+  std::string host;                   // numeric IPv4/IPv6 address
+  std::uint16_t port = 0;
+};
+
 struct UdpEndpoint {
   Protocol protocol = Protocol::kGdl90;
   std::uint16_t port = 0;             // 0: an ephemeral port (tests); see Datalink::udp_ports()
   std::string bind_address = "::";    // "::" = every IPv6 and IPv4 address; or "0.0.0.0", "127.0.0.1", "::1"
   std::optional<int> priority;        // default per protocol (default_priority)
+  // xplane-rref only: X-Plane's receive address (port 49000). The endpoint's
+  // own socket sends the subscription there (X-Plane answers to the port a
+  // request came from), again every DatalinkConfig::resubscribe_s since
+  // X-Plane forgets its subscribers when it restarts, and cancels it
+  // (frequency 0) when the datalink stops.
+  std::optional<UdpPeer> subscribe_to;
 };
 
 struct CanEndpoint {
@@ -61,6 +73,8 @@ struct ChannelStats {
   std::uint64_t queue_drops = 0;
   std::uint64_t kernel_drops = 0;
   std::uint64_t decoded = 0;    // packets handed to the decoder
+  std::uint64_t requests_sent = 0;  // subscription datagrams sent (UdpEndpoint::subscribe_to)
+  std::uint64_t send_errors = 0;    // ... that the kernel refused (no route, peer's port closed)
 };
 
 struct DatalinkConfig {
@@ -69,6 +83,7 @@ struct DatalinkConfig {
   std::size_t queue_capacity = 4096;
   int socket_receive_buffer_bytes = 0;       // 0: kernel default
   bool decode = true;                        // false: receive and tap only (svs record)
+  double resubscribe_s = 5.0;                // period of the subscription requests (subscribe_to)
   std::function<void(const Packet&)> tap;    // every packet, on the decode thread
 };
 
