@@ -11,6 +11,7 @@
 
 #include <toml++/toml.h>
 
+#include "svs/app/datalink_options.h"
 #include "svs/datalink/protocol.h"
 
 namespace svs::app {
@@ -449,6 +450,21 @@ void add_render_fields(std::vector<ConfigField>& f) {
                             protocol_names_for(true), [](auto& c) -> auto& { return c.datalink.can; }));
   f.push_back(text("datalink", "bind", "bind", "local address of the UDP endpoints (:: = all IPv6 and IPv4)",
                    [](auto& c) -> auto& { return c.datalink.bind; }));
+  {
+    ConfigField x = text("datalink", "xplane_address", "xplane-address",
+                         "HOST:PORT where X-Plane receives (its UDP port, 49000): xplane-rref endpoints subscribe there",
+                         [](auto& c) -> auto& { return c.datalink.xplane_address; });
+    x.expected = "HOST:PORT with a numeric IPv4/IPv6 address, e.g. \"192.168.1.20:49000\" or \"[::1]:49000\"";
+    const auto store = x.set;
+    x.set = [store](Config& cfg, const std::string& t, std::string& why) {
+      if (auto peer = parse_peer(t); !peer) {
+        why = peer.error().message;
+        return false;
+      }
+      return store(cfg, t, why);
+    };
+    f.push_back(std::move(x));
+  }
   add_freshness_fields(f);
   // [discretes]
   f.push_back(boolean("discretes", "enabled", "", "use GPIO discretes (libgpiod)",

@@ -1,5 +1,7 @@
 #include "svs/app/datalink_options.h"
 
+#include <arpa/inet.h>
+
 #include <charconv>
 
 namespace svs::app {
@@ -18,10 +20,35 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
+Result<std::uint16_t> parse_port(const std::string& text, const std::string& what) {
+  unsigned port = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), port);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || port == 0 || port > 65535) {
+    return make_error(ErrorCode::kConfig, what + ": port must be 1..65535, got '" + text + "'");
+  }
+  return static_cast<std::uint16_t>(port);
+}
+
 }  // namespace
 
+Result<datalink::UdpPeer> parse_peer(const std::string& text) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos) return make_error(ErrorCode::kConfig, "no :PORT in '" + text + "'");
+  if (colon == 0) return make_error(ErrorCode::kConfig, "no HOST in '" + text + "'");
+  std::string host = text.substr(0, colon);
+  if (host.size() > 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+  in6_addr a6{};
+  in_addr a4{};
+  if (::inet_pton(AF_INET, host.c_str(), &a4) != 1 && ::inet_pton(AF_INET6, host.c_str(), &a6) != 1) {
+    return make_error(ErrorCode::kConfig, "'" + host + "' is not a numeric IPv4/IPv6 address (in '" + text + "')");
+  }
+  auto port = parse_port(text.substr(colon + 1), "'" + text + "'");
+  if (!port) return port.error();
+  return datalink::UdpPeer{host, *port};
+}
+
 Result<std::vector<datalink::UdpEndpoint>> parse_udp_list(const std::vector<std::string>& items, const std::string& bind,
-                                                          bool allow_bare) {
+                                                          bool allow_bare, const datalink::UdpPeer& xplane) {
   std::vector<datalink::UdpEndpoint> out;
   for (const std::string& item : items) {
     for (const std::string& one : split(item, ',')) {
@@ -40,12 +67,10 @@ Result<std::vector<datalink::UdpEndpoint>> parse_udp_list(const std::vector<std:
         }
         ep.protocol = *p;
       }
-      unsigned port = 0;
-      const auto r = std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
-      if (r.ec != std::errc() || r.ptr != port_text.data() + port_text.size() || port == 0 || port > 65535) {
-        return make_error(ErrorCode::kConfig, "--udp: port must be 1..65535, got '" + port_text + "'");
-      }
-      ep.port = static_cast<std::uint16_t>(port);
+      auto port = parse_port(port_text, "--udp");
+      if (!port) return port.error();
+      ep.port = *port;
+      if (ep.protocol == datalink::Protocol::kXPlaneRref) ep.subscribe_to = xplane;
       out.push_back(ep);
     }
   }

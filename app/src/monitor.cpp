@@ -20,6 +20,7 @@ struct MonitorOptions {
   std::vector<std::string> can;
   std::string candump;
   std::string bind = "::";
+  std::string xplane_address = "127.0.0.1:49000";
   double for_s = 0.0;
   double interval_s = 1.0;
 };
@@ -27,7 +28,12 @@ struct MonitorOptions {
 int run_monitor(const MonitorOptions& o) {
   datalink::StateStore store;
   datalink::DatalinkConfig cfg;
-  auto udp = parse_udp_list(o.udp, o.bind, false);
+  auto xplane = parse_peer(o.xplane_address);
+  if (!xplane) {
+    std::fprintf(stderr, "svs monitor: --xplane-address: %s\n", xplane.error().message.c_str());
+    return 2;
+  }
+  auto udp = parse_udp_list(o.udp, o.bind, false, *xplane);
   if (!udp) {
     std::fprintf(stderr, "svs monitor: %s\n", udp.error().message.c_str());
     return 2;
@@ -111,6 +117,8 @@ void add_monitor_command(CLI::App& app) {
   cmd->add_option("--can", o->can, "PROTO:IFACE, PROTO canaerospace or canfix (repeatable)");
   cmd->add_option("--candump", o->candump, "PROTO:FILE: decode a candump log instead of (or besides) live sources");
   cmd->add_option("--bind", o->bind, "local address for --udp (default :: = all IPv6 and IPv4)");
+  cmd->add_option("--xplane-address", o->xplane_address,
+                  "HOST:PORT where X-Plane receives, for xplane-rref endpoints to subscribe at (default 127.0.0.1:49000)");
   cmd->add_option("--for", o->for_s, "seconds to run, then print a last line and exit (default: until Ctrl-C)");
   cmd->add_option("--interval", o->interval_s, "seconds between lines (default 1)");
   cmd->callback([o] { throw CLI::RuntimeError(run_monitor(*o)); });

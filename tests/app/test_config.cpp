@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "svs/app/config.h"
+#include "svs/app/datalink_options.h"
 
 using namespace svs;
 using namespace svs::display;
@@ -191,4 +192,29 @@ TEST(Config, DatalinkFreshnessRejectsBadKeysAndValues) {
   s = load_config_text("[datalink.fresh]\nperiods = 2\n", "bad.toml", cfg);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.error().message.find("unknown key 'datalink.fresh'"), std::string::npos) << s.error().message;
+}
+
+TEST(Config, XPlaneAddressIsWhereXPlaneRrefEndpointsSubscribe) {
+  Config cfg;
+  ASSERT_TRUE(load_config_text("[datalink]\nudp = [\"xplane-rref:49010\", \"xplane:49003\"]\nxplane_address = \"[::1]:49001\"\n",
+                               "x.toml", cfg).ok());
+  auto peer = parse_peer(cfg.datalink.xplane_address);
+  ASSERT_TRUE(peer.ok());
+  EXPECT_EQ(peer->host, "::1");
+  EXPECT_EQ(peer->port, 49001);
+  auto eps = parse_udp_list(cfg.datalink.udp, cfg.datalink.bind, false, *peer);
+  ASSERT_TRUE(eps.ok());
+  ASSERT_EQ(eps->size(), 2u);
+  EXPECT_EQ((*eps)[0].protocol, svs::datalink::Protocol::kXPlaneRref);
+  ASSERT_TRUE((*eps)[0].subscribe_to.has_value());
+  EXPECT_EQ((*eps)[0].subscribe_to->port, 49001);
+  EXPECT_FALSE((*eps)[1].subscribe_to.has_value());  // DATA is sent, not asked for
+  EXPECT_EQ(Config{}.datalink.xplane_address, "127.0.0.1:49000");
+
+  for (const char* bad : {"127.0.0.1", "xplane.local:49000", "127.0.0.1:0", "127.0.0.1:70000", ":49000"}) {
+    const Status s = set_config_value(cfg, "datalink.xplane_address", bad);
+    ASSERT_FALSE(s.ok()) << bad;
+    EXPECT_NE(s.error().message.find("xplane-address: expected HOST:PORT"), std::string::npos) << s.error().message;
+  }
+  EXPECT_EQ(cfg.datalink.xplane_address, "[::1]:49001");  // nothing half-applied
 }

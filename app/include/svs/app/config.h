@@ -59,6 +59,7 @@ struct DatalinkSettings {
   std::vector<std::string> udp;  // "xplane:49003", "gdl90:4000", "weather:4010"
   std::vector<std::string> can;  // "canaerospace:can0"
   std::string bind = "::";      // local address of the UDP endpoints
+  std::string xplane_address = "127.0.0.1:49000";  // X-Plane's receive port: where xplane-rref endpoints subscribe
   datalink::FreshnessLimits freshness;  // [datalink.freshness]: when a held value becomes stale
   bool enabled() const { return !udp.empty() || !can.empty(); }
 };
