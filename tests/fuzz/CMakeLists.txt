@@ -1,7 +1,7 @@
 # Fuzz targets, one per decoder family. With clang (scripts/fuzz.sh configures
 # build/fuzz with clang-14) they are libFuzzer binaries; with GCC each one
 # replays its corpus (corpus/<target>/) as an ordinary test.
-set(SVS_FUZZ_TARGETS gdl90 can xplane flightgear flightgear_native weather fisb candump nexrad)
+set(SVS_FUZZ_TARGETS gdl90 can xplane xplane_rref flightgear flightgear_native weather fisb candump nexrad)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(fuzzers)
   foreach(t IN LISTS SVS_FUZZ_TARGETS)
