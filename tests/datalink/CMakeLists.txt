@@ -27,6 +27,10 @@ if(Python3_Interpreter_FOUND)
       "import sys, xml.etree.ElementTree as E; r = E.parse(sys.argv[1]).getroot(); c = r.findall('generic/output/chunk'); assert r.tag == 'PropertyList' and len(c) == 15, (r.tag, len(c)); print('svs.xml ok:', len(c), 'chunks')"
       ${CMAKE_SOURCE_DIR}/sim/flightgear/svs.xml)
   set_tests_properties(FlightGear.ProtocolFileIsWellFormedXml PROPERTIES LABELS datalink PASS_REGULAR_EXPRESSION "svs.xml ok")
+  # svs monitor subscribing by RREF to a stand-in for X-Plane with its own reading of the layout.
+  add_test(NAME Svs.MonitorSubscribesToXPlaneByRref
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/monitor_rref.py $<TARGET_FILE:svs>)
+  set_tests_properties(Svs.MonitorSubscribesToXPlaneByRref PROPERTIES LABELS "cli;datalink" PASS_REGULAR_EXPRESSION "monitor_rref: ok")
 endif()
 
 # Decodes a capture of real FlightGear datagrams for scripts/flightgear-e2e.sh
