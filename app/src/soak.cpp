@@ -344,7 +344,7 @@ int command_soak(const SoakOptions& options) {
   datalink::StateStore store;
   datalink::DatalinkConfig dl;
   const std::vector<datalink::Protocol> protocols = scenario_protocols(sc);
-  for (datalink::Protocol p : protocols) dl.udp.push_back({p, 0, "127.0.0.1", std::nullopt});
+  for (datalink::Protocol p : protocols) dl.udp.push_back({p, 0, "127.0.0.1", std::nullopt, std::nullopt});
   dl.socket_receive_buffer_bytes = 4 << 20;  // a weather product arrives as a burst
   auto link = datalink::Datalink::start(dl, store);
   if (!link) return fail(link.error().message);
