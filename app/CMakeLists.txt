@@ -20,6 +20,8 @@ add_library(svs_app STATIC
   src/report_images.cpp
   src/commands.cpp
   src/replay.cpp
+  src/replay_check.cpp
+  src/recording.cpp
   src/bench.cpp
   src/soak.cpp
   src/scenario_commands.cpp
@@ -33,6 +35,8 @@ add_library(svs::app ALIAS svs_app)
 target_include_directories(svs_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # bench finds the scenario files of an installed program in the source tree.
 set_source_files_properties(src/bench.cpp PROPERTIES COMPILE_DEFINITIONS SVS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# A recording names the program that made it.
+set_source_files_properties(src/record.cpp PROPERTIES COMPILE_DEFINITIONS SVS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(svs_app
   PUBLIC svs::core svs::display svs::datalink svs::sim svs::sim_weather svs::terrain svs::symbology CLI11::CLI11
   PRIVATE svs_warnings tomlplusplus::tomlplusplus spdlog::spdlog)

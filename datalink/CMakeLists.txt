@@ -32,6 +32,7 @@ add_library(svs_datalink
   src/transport.cpp
   src/snapshot_json.cpp
   src/pcap_writer.cpp
+  src/pcap_reader.cpp
   src/discretes.cpp)
 add_library(svs::datalink ALIAS svs_datalink)
 target_include_directories(svs_datalink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -15,6 +15,7 @@ add_library(svs_display
   src/degrade.cpp
   src/terrain_coverage.cpp
   src/capture.cpp
+  src/image_compare.cpp
   src/renderer.cpp
   src/sea_surface.cpp
   src/gbuffer.cpp

@@ -23,8 +23,9 @@ PACKAGES=(
   zlib1g-dev
   # weather import (svs weather): GRIB through ecCodes, bzip2 for NEXRAD Level III
   libeccodes-dev libbz2-dev
-  # datalink: pcap recorder, libFuzzer (clang-14), bc for the kernel-test timing
-  libpcap-dev clang-14 libclang-rt-14-dev bc
+  # datalink: pcap recorder, libFuzzer (clang-14), bc for the kernel-test timing;
+  # tcpdump: the replay tests replay a real tcpdump capture (Ethernet link layer)
+  libpcap-dev clang-14 libclang-rt-14-dev bc tcpdump
 )
 
 missing=()

@@ -465,6 +465,9 @@ void add_render_fields(std::vector<ConfigField>& f) {
     };
     f.push_back(std::move(x));
   }
+  f.push_back(number("datalink", "heading_alignment_deg", "heading-alignment", -180.0, 180.0,
+                     "the AHRS installation's heading correction, degrees added to every received heading (0: aligned)",
+                     [](auto& c) -> auto& { return c.datalink.heading_alignment_deg; }));
   add_freshness_fields(f);
   // [discretes]
   f.push_back(boolean("discretes", "enabled", "", "use GPIO discretes (libgpiod)",

@@ -68,11 +68,19 @@ void add_display_state(symbology::PfdState& s, const DisplayState& display) {
   }
 }
 
-FrameInputs frame_inputs(const datalink::StateSnapshot& snap, const DisplayState& display) {
+FrameInputs frame_inputs(const datalink::StateSnapshot& snap, const DisplayState& display, double heading_alignment_deg) {
   FrameInputs in;
   in.pfd = pfd_state_from(snap);
   add_display_state(in.pfd, display);
   in.pose = pose_from(snap);
+  if (heading_alignment_deg != 0.0) {
+    const auto aligned = [heading_alignment_deg](double h) {
+      const double a = std::fmod(h + heading_alignment_deg, 360.0);
+      return a < 0.0 ? a + 360.0 : a;
+    };
+    in.pfd.heading_deg.value = aligned(in.pfd.heading_deg.value);
+    if (in.pose) in.pose->heading_deg = aligned(in.pose->heading_deg);
+  }
   in.traffic = traffic_from(snap);
   in.weather_grid = snap.weather_grid;
   in.hazards = snap.hazards;

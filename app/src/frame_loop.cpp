@@ -157,7 +157,7 @@ void FrameLoop::place_eye(const display::AircraftPose& pose) {
 
 Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const FrameOptions& frame) {
   FrameOutcome out;
-  out.inputs = frame_inputs(snap, state_);
+  out.inputs = frame_inputs(snap, state_, cfg_.datalink.heading_alignment_deg);
   const FrameInputs& in = out.inputs;
   if (options_.layers) {
     traffic_ = in.traffic;

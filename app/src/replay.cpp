@@ -7,13 +7,20 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <mutex>
+#include <set>
+#include <sstream>
 
 #include <unistd.h>
 
 #include <spdlog/spdlog.h>
 
 #include "svs/app/frame_loop.h"
+#include "svs/app/layers.h"
+#include "svs/app/recording.h"
+#include "svs/app/replay_check.h"
 #include "svs/app/stop_signal.h"
 #include "svs/app/report_images.h"
 #include "svs/app/scenario_display.h"
@@ -85,25 +92,139 @@ std::set<std::int64_t> sheet_frames(std::int64_t frames, int count) {
   return out;
 }
 
+// What a replay delivers, frame slot by frame slot: the simulator's messages or
+// a recording's, each at its time.
+class ReplayFeed {
+ public:
+  virtual ~ReplayFeed() = default;
+  virtual double duration_s() const = 0;
+  virtual std::vector<sim::Outgoing> advance_to(double t) = 0;
+  virtual std::vector<std::string> active_failures(double /*t*/) const { return {}; }
+  // The camera before the first datalink frame; nullopt: the configuration's.
+  virtual std::optional<display::AircraftPose> start_pose() const { return std::nullopt; }
+};
+
+class SimulatorFeed final : public ReplayFeed {
+ public:
+  explicit SimulatorFeed(std::unique_ptr<sim::Simulator> sim) : sim_(std::move(sim)) {}
+  double duration_s() const override { return sim_->duration_s(); }
+  std::vector<sim::Outgoing> advance_to(double t) override { return sim_->advance_to(t); }
+  std::vector<std::string> active_failures(double t) const override { return sim_->active_failures(t); }
+  std::optional<display::AircraftPose> start_pose() const override { return sim_pose(*sim_); }
+
+ private:
+  std::unique_ptr<sim::Simulator> sim_;
+};
+
+class RecordingFeed final : public ReplayFeed {
+ public:
+  explicit RecordingFeed(std::vector<sim::Outgoing> messages) : messages_(std::move(messages)) {}
+  double duration_s() const override { return messages_.empty() ? 0.0 : messages_.back().t_s; }
+  std::vector<sim::Outgoing> advance_to(double t) override {
+    std::vector<sim::Outgoing> out;
+    while (next_ < messages_.size() && messages_[next_].t_s <= t + 1e-9) out.push_back(std::move(messages_[next_++]));
+    return out;
+  }
+
+ private:
+  std::vector<sim::Outgoing> messages_;
+  std::size_t next_ = 0;
+};
+
+// Everything that differs between replaying a scenario and a recording.
+struct ReplayPlan {
+  std::string name;
+  std::string source;  // "scenario" or "recording"
+  app::Config cfg;     // the display's
+  double rate_hz = 30.0;
+  struct Stream {
+    Protocol protocol;
+    double period_s;  // the source's expected period (StateStore freshness)
+  };
+  std::vector<Stream> streams;  // one per protocol
+  sim::CaptureSpec capture;
+  double latency_bound_ms = 250.0;
+  // Made once the display is open (the simulator's radio altimeter needs its DEM); attaches the layers.
+  std::function<Result<std::unique_ptr<ReplayFeed>>(Scene&, display::Renderer&, const app::Config&)> make_feed;
+};
+
+Result<ReplayResult> run_plan(ReplayPlan plan, const ReplayOptions& options, TimePoint wall0);
+
 }  // namespace
 
 Result<ReplayResult> run_replay(const ReplayOptions& options) {
   install_stop_handlers();  // first: a signal during start-up still ends the replay with its stats
   const TimePoint wall0 = Clock::now();
-  auto loaded = sim::load_scenario(options.scenario);
-  if (!loaded) return loaded.error();
-  const sim::Scenario sc = std::move(*loaded);
-  // A CAN stream needs an interface: say so before any work.
-  for (const sim::StreamSpec& s : sc.datalink.streams) {
-    if (datalink::is_can(s.protocol) && options.can_interface.empty()) {
-      return make_error(ErrorCode::kConfig, sc.name + " sends " + datalink::to_string(s.protocol) +
-                                                " over CAN: give --can IFACE (e.g. vcan0), or use datalink.profile = \"udp\"");
+  ReplayPlan plan;
+  if (!options.recording.path.empty()) {
+    auto rec = load_recording(options.recording, options.display);
+    if (!rec) return rec.error();
+    plan.name = rec->name;
+    plan.source = "recording";
+    plan.cfg = rec->display ? *rec->display : options.display;
+    if (Status s = apply_size_option(plan.cfg, options.size); !s) return s.error();
+    if (Status s = verify_recorded_files(rec->manifest, plan.cfg); !s) return s.error();
+    plan.cfg.run.rate_hz = options.frame_rate_hz > 0.0 ? options.frame_rate_hz : plan.cfg.run.rate_hz;
+    plan.rate_hz = plan.cfg.run.rate_hz;
+    for (std::size_t i = 0; i < rec->manifest.streams.size(); ++i) {
+      const RecordedStream& s = rec->manifest.streams[i];
+      const bool seen = std::any_of(plan.streams.begin(), plan.streams.end(), [&](const auto& x) { return x.protocol == s.protocol; });
+      if (seen) return make_error(ErrorCode::kConfig, plan.name + ": two recorded streams carry " + datalink::to_string(s.protocol) + "; a replay delivers one per protocol");
+      if (s.can && options.can_interface.empty()) {
+        return make_error(ErrorCode::kConfig, plan.name + " holds " + datalink::to_string(s.protocol) + " over CAN: give --can-interface IFACE (e.g. vcan0)");
+      }
+      const double measured = rec->period_s[i];
+      plan.streams.push_back({s.protocol, measured > 0.0 ? measured : datalink::default_expected_period_s(s.protocol)});
     }
+    if (rec->skipped > 0) spdlog::warn("{}: {} capture records skipped: {}", plan.name, rec->skipped, rec->skipped_detail);
+    plan.capture.every_s = 1.0;
+    plan.latency_bound_ms = sim::CheckSpec{}.max_latency_ms;
+    auto messages = std::make_shared<std::vector<sim::Outgoing>>(std::move(rec->messages));
+    const bool layers = options.data_layers;
+    plan.make_feed = [messages, layers](Scene&, display::Renderer& renderer, const app::Config& c) -> Result<std::unique_ptr<ReplayFeed>> {
+      // The layers the configuration names, as svs run draws them.
+      if (layers) {
+        if (Status s = attach_layers(renderer, c); !s) return s.error();
+      }
+      return std::unique_ptr<ReplayFeed>(new RecordingFeed(std::move(*messages)));
+    };
+  } else {
+    auto loaded = sim::load_scenario(options.scenario);
+    if (!loaded) return loaded.error();
+    auto sc = std::make_shared<const sim::Scenario>(std::move(*loaded));
+    // A CAN stream needs an interface: say so before any work.
+    for (const sim::StreamSpec& s : sc->datalink.streams) {
+      if (datalink::is_can(s.protocol) && options.can_interface.empty()) {
+        return make_error(ErrorCode::kConfig, sc->name + " sends " + datalink::to_string(s.protocol) +
+                                                  " over CAN: give --can IFACE (e.g. vcan0), or use datalink.profile = \"udp\"");
+      }
+    }
+    plan.name = sc->name;
+    plan.source = "scenario";
+    plan.rate_hz = options.frame_rate_hz > 0.0 ? options.frame_rate_hz : sc->frame_rate_hz;
+    plan.cfg = scenario_display_config(*sc, options.display, options.size_from_scenario, plan.rate_hz);
+    for (Protocol p : scenario_protocols(*sc)) plan.streams.push_back({p, sim::expected_period_s(*sc, p)});
+    plan.capture = sc->capture;
+    plan.latency_bound_ms = sc->checks.max_latency_ms;
+    const bool layers = options.data_layers;
+    plan.make_feed = [sc, layers](Scene& scene, display::Renderer& renderer, const app::Config&) -> Result<std::unique_ptr<ReplayFeed>> {
+      // The simulator, with the display's own terrain for its radio altimeter.
+      auto simulator = scenario_simulator(*sc, scene.dem);
+      if (!simulator) return simulator.error();
+      // Layers the scenario defines: the approach as a trajectory, the runway.
+      if (layers) attach_scenario_layers(renderer, **simulator, *sc);
+      return std::unique_ptr<ReplayFeed>(new SimulatorFeed(std::move(*simulator)));
+    };
   }
+  if (options.capture_every_s > 0.0) plan.capture.every_s = options.capture_every_s;
+  return run_plan(std::move(plan), options, wall0);
+}
 
-  // The display: the scenario's terrain and size over the given settings.
-  const double rate_hz = options.frame_rate_hz > 0.0 ? options.frame_rate_hz : sc.frame_rate_hz;
-  app::Config cfg = scenario_display_config(sc, options.display, options.size_from_scenario, rate_hz);
+namespace {
+
+Result<ReplayResult> run_plan(ReplayPlan plan, const ReplayOptions& options, TimePoint wall0) {
+  const double rate_hz = plan.rate_hz;
+  app::Config& cfg = plan.cfg;
   cfg.terrain.complete_frames = true;  // on the virtual clock: each frame's tiles loaded, byte-identical reruns
   const int width = static_cast<int>(cfg.view.width_px), height = static_cast<int>(cfg.view.height_px);
   auto opened = open_display_view(cfg);
@@ -114,16 +235,13 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   auto report_font = symbology::Font::load(symbology::kDefaultFontPath, 14);
   if (!report_font) return report_font.error();
 
-  // The simulator, with the display's own terrain for its radio altimeter.
-  auto simulator = scenario_simulator(sc, scene->dem);
-  if (!simulator) return simulator.error();
-  sim::Simulator& sim = **simulator;
+  auto fed = plan.make_feed(*scene, renderer, cfg);
+  if (!fed) return fed.error();
+  ReplayFeed& feed = **fed;
 
-  // Layers the scenario defines: the approach as a trajectory, the runway.
-  if (options.data_layers) attach_scenario_layers(renderer, sim, sc);
-
-  // The datalink: one receive endpoint per protocol the scenario sends.
-  const std::vector<Protocol> protocols = scenario_protocols(sc);
+  // The datalink: one receive endpoint per protocol delivered.
+  std::vector<Protocol> protocols;
+  for (const ReplayPlan::Stream& s : plan.streams) protocols.push_back(s.protocol);
   datalink::DatalinkConfig dl;
   std::vector<Protocol> channel_protocol;
   std::size_t can_protocols = 0;
@@ -134,7 +252,7 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   }
   for (Protocol p : protocols) {
     if (!datalink::is_can(p)) continue;
-    if (++can_protocols > 1) return make_error(ErrorCode::kConfig, sc.name + ": a replay carries one CAN protocol per interface");
+    if (++can_protocols > 1) return make_error(ErrorCode::kConfig, plan.name + ": a replay carries one CAN protocol per interface");
     dl.can.push_back({p, options.can_interface, std::nullopt});
     channel_protocol.push_back(p);
   }
@@ -143,7 +261,7 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   dl.socket_receive_buffer_bytes = 4 << 20;
   Inbox inbox;
   dl.tap = [&inbox](const datalink::Packet& p) { inbox.push(p); };
-  datalink::StateStore store(options.display.datalink.freshness);
+  datalink::StateStore store(cfg.datalink.freshness);
   auto link = datalink::Datalink::start(dl, store);
   if (!link) return link.error();
   const std::vector<std::uint16_t> ports = (*link)->udp_ports();
@@ -163,7 +281,7 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
     }
     const std::string where = can ? options.can_interface : std::to_string(ports[i]);
     const datalink::SourceId id = store.add_source({channel_name(ch.protocol, where), datalink::default_priority(ch.protocol),
-                                                    sim::expected_period_s(sc, ch.protocol), ch.protocol});
+                                                    plan.streams[i].period_s, ch.protocol});
     ch.ingest = std::make_unique<datalink::Ingest>(store, ch.protocol, id);
     channels.push_back(std::move(ch));
   }
@@ -175,20 +293,22 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   };
 
   ReplayResult result;
-  result.scenario = sc.name;
+  result.scenario = plan.name;
   result.rate_hz = rate_hz;
   const double period_s = 1.0 / rate_hz;
-  const double duration = options.max_duration_s > 0.0 ? std::min(options.max_duration_s, sim.duration_s()) : sim.duration_s();
-  const auto frames = static_cast<std::int64_t>(std::floor(duration * rate_hz + 1e-9)) + 1;
+  const double duration = options.max_duration_s > 0.0 ? std::min(options.max_duration_s, feed.duration_s()) : feed.duration_s();
+  // A recording's last message gets its frame too (a scenario ends on its last slot).
+  const double slots = duration * rate_hz;
+  const auto frames = static_cast<std::int64_t>(plan.source == "recording" ? std::ceil(slots - 1e-9) : std::floor(slots + 1e-9)) + 1;
   result.frames = frames;
 
   std::set<std::int64_t> to_write;
-  for (double t : sc.capture.at_s) to_write.insert(static_cast<std::int64_t>(std::llround(t * rate_hz)));
-  if (sc.capture.every_s > 0.0) {
-    const auto step = std::max<std::int64_t>(1, std::llround(sc.capture.every_s * rate_hz));
+  for (double t : plan.capture.at_s) to_write.insert(static_cast<std::int64_t>(std::llround(t * rate_hz)));
+  if (plan.capture.every_s > 0.0) {
+    const auto step = std::max<std::int64_t>(1, std::llround(plan.capture.every_s * rate_hz));
     for (std::int64_t k = 0; k < frames; k += step) to_write.insert(k);
   }
-  const std::set<std::int64_t> sheet = sheet_frames(frames, sc.capture.contact_sheet_frames);
+  const std::set<std::int64_t> sheet = sheet_frames(frames, plan.capture.contact_sheet_frames);
   to_write.insert(sheet.begin(), sheet.end());
   std::vector<SheetFrame> sheet_images;
   const bool writing = !options.out_dir.empty();
@@ -199,7 +319,7 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   }
 
   display::Camera camera = make_camera(*scene, cfg);
-  camera.set_pose(sim_pose(sim));
+  camera.set_pose(feed.start_pose().value_or(cfg.camera));
   // No degrade policy: the frames must not depend on this machine's timing.
   FrameLoop loop(*scene, cfg, renderer, *font, camera, {.layers = options.data_layers, .degrade = false, .log_name = "replay frame"});
 
@@ -223,7 +343,7 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
     }
     // 1. The simulator's messages for this slot go out over the real sockets,
     //    paced so a weather burst never overruns the socket buffers.
-    const std::vector<sim::Outgoing> out = sim.advance_to(t);
+    const std::vector<sim::Outgoing> out = feed.advance_to(t);
     bool synced = true;
     for (std::size_t i = 0; i < out.size(); ++i) {
       const sim::Outgoing& m = out[i];
@@ -258,12 +378,12 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
       else ch.ingest->datagram(p.bytes, virtual_time(t_send));
       if (!garbage) delivered.push_back(t_send);
     }
-    for (const std::string& f : sim.active_failures(t)) {
+    for (const std::string& f : feed.active_failures(t)) {
       if (std::find(previous_failures.begin(), previous_failures.end(), f) == previous_failures.end()) {
         result.failure_timeline.emplace_back(t, f);
       }
     }
-    previous_failures = sim.active_failures(t);
+    previous_failures = feed.active_failures(t);
 
     // 4. The frame, from the snapshot at t.
     const datalink::StateSnapshot snap = store.snapshot(virtual_time(t));
@@ -358,7 +478,7 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
     result.check_failures.push_back(std::to_string(result.unexplained_decode_errors) + " decode errors that were not injected");
   }
   if (errors < garbage) result.check_failures.push_back("injected garbage not all counted as decode errors (" + std::to_string(errors) + " of " + std::to_string(garbage) + ")");
-  const double latency_bound_ms = options.max_latency_ms > 0.0 ? options.max_latency_ms : sc.checks.max_latency_ms;
+  const double latency_bound_ms = options.max_latency_ms > 0.0 ? options.max_latency_ms : plan.latency_bound_ms;
   if (result.latency.p99_ms > latency_bound_ms) {
     result.check_failures.push_back("datalink-to-frame latency p99 " + json_number(result.latency.p99_ms) + " ms > bound " +
                                     json_number(latency_bound_ms) + " ms");
@@ -366,7 +486,7 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   result.wall_s = seconds_between(wall0, Clock::now());
 
   std::string j = "{\n";
-  j += "  \"scenario\": " + display::json_string(sc.name) + ",\n";
+  j += "  \"" + plan.source + "\": " + display::json_string(plan.name) + ",\n";
   j += "  \"clock\": \"virtual\",\n";
   j += "  \"rate_hz\": " + json_number(rate_hz) + ",\n";
   j += "  \"duration_s\": " + json_number(duration) + ",\n";
@@ -377,6 +497,12 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   j += "  \"frame_ms\": {\"p50\": " + json_number(result.p50_ms) + ", \"p99\": " + json_number(result.p99_ms) +
        ", \"max\": " + json_number(result.max_ms) + ", \"mean\": " + json_number(result.mean_ms) + "},\n";
   j += "  \"over_budget_frames\": " + std::to_string(result.over_budget) + ",\n";
+  // Every frame's render time, for `svs replay --baseline` (a timing regression test needs the samples).
+  j += "  \"render_ms_samples\": [";
+  for (std::size_t i = 0; i < result.frame_ms.size(); ++i) {
+    j += (i ? (i % 16 == 0 ? ",\n    " : ", ") : "") + json_number(result.frame_ms[i]);
+  }
+  j += "],\n";
   j += "  \"scene_scale\": {\"mean\": " + json_number(loop.scene_scale().mean()) + ", \"min\": " +
        json_number(loop.scene_scale().min) + "},\n";
   j += "  \"latency_ms\": {\"p50\": " + json_number(result.latency.p50_ms) + ", \"p99\": " + json_number(result.latency.p99_ms) +
@@ -415,14 +541,14 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
     if (Status s = write_text_file((dir / "stats.json").string(), j); !s) return s.error();
     result.written.push_back((dir / "stats.json").string());
     char title[160];
-    std::snprintf(title, sizeof title, "svs replay %s: %lld frames at %.0f Hz (virtual clock), %dx%d", sc.name.c_str(),
+    std::snprintf(title, sizeof title, "svs replay %s: %lld frames at %.0f Hz (virtual clock), %dx%d", plan.name.c_str(),
                   static_cast<long long>(frames), rate_hz, width, height);
     const display::Image sheet_image = contact_sheet(sheet_images, *report_font, 4, 320, title);
     if (Status s = display::write_image((dir / "contact-sheet.png").string(), sheet_image); !s) return s.error();
     result.written.push_back((dir / "contact-sheet.png").string());
     char plot_title[160];
     std::snprintf(plot_title, sizeof plot_title, "%s: render time per frame (wall clock), %dx%d, %.0f Hz virtual clock",
-                  sc.name.c_str(), width, height, rate_hz);
+                  plan.name.c_str(), width, height, rate_hz);
     const display::Image plot =
         frame_time_plot({{"render ms", result.frame_ms, {30, 90, 200}}}, period_s * 1000.0, *report_font, plot_title);
     if (Status s = display::write_image((dir / "frame-times.png").string(), plot); !s) return s.error();
@@ -430,6 +556,64 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
   }
   return result;
 }
+
+}  // namespace
+
+namespace {
+
+// Golden frames and the timing baseline (replay-driven CI): 0 passed, 1 an error, 2 a regression.
+int check_replay_outputs(const ReplayOptions& options, const ReplayResult& r) {
+  std::fflush(stdout);  // the summary before any verdict on stderr
+  if ((!options.golden_dir.empty() || options.update_golden || !options.baseline.empty()) && options.out_dir.empty()) {
+    std::fprintf(stderr, "svs replay: error: --golden, --update-golden and --baseline need --out\n");
+    return 1;
+  }
+  int status = 0;
+  if (options.update_golden) {
+    auto n = update_golden(options.out_dir, options.golden_dir);
+    if (!n) {
+      std::fprintf(stderr, "svs replay: error: %s\n", n.error().message.c_str());
+      return 1;
+    }
+    std::printf("  golden: accepted %zu frames into %s\n", *n, options.golden_dir.c_str());
+  } else if (!options.golden_dir.empty()) {
+    auto g = check_against_golden(options.out_dir, options.golden_dir);
+    if (!g) {
+      std::fprintf(stderr, "svs replay: error: %s\n", g.error().message.c_str());
+      return 1;
+    }
+    std::printf("  golden: %zu of %zu frames differ from %s (report: %s/report.html)\n", g->failed, g->frames.size(),
+                options.golden_dir.c_str(), g->report_dir.c_str());
+    for (const FrameCheck& f : g->frames) {
+      if (f.passed()) break;  // failing ones come first
+      std::ostringstream why;
+      if (!f.has_golden) why << "no golden frame";
+      else if (!f.has_frame) why << "not written by this replay";
+      else why << f.match;
+      std::fprintf(stderr, "svs replay: golden: %s: %s\n", f.name.c_str(), why.str().c_str());
+    }
+    if (!g->passed()) status = 2;
+  }
+  if (!options.baseline.empty()) {
+    auto base = read_render_samples(options.baseline);
+    if (!base) {
+      std::fprintf(stderr, "svs replay: error: %s\n", base.error().message.c_str());
+      return 1;
+    }
+    const TimingCheck t = compare_timing(r.frame_ms, *base, options.timing_tolerance);
+    std::printf("  timing: median %.2f ms against %.2f ms (baseline, %zu frames): ratio %.3f, 95%% interval %.3f..%.3f; %s\n",
+                t.median_ms, t.baseline_median_ms, t.baseline_samples, t.ratio, t.ratio_low, t.ratio_high,
+                t.regression ? "a regression beyond the noise" : "within the noise");
+    if (t.regression) {
+      std::fprintf(stderr, "svs replay: timing regression: render median %.2f ms is %.0f %% over the baseline's %.2f ms (interval from %.0f %%, tolerance %.0f %%)\n",
+                   t.median_ms, (t.ratio - 1.0) * 100.0, t.baseline_median_ms, (t.ratio_low - 1.0) * 100.0, t.tolerance * 100.0);
+      status = 2;
+    }
+  }
+  return status;
+}
+
+}  // namespace
 
 int command_replay(const ReplayOptions& options) {
   auto r = run_replay(options);
@@ -452,6 +636,12 @@ int command_replay(const ReplayOptions& options) {
                 static_cast<unsigned long long>(s.garbage_injected));
   }
   if (!options.out_dir.empty()) std::printf("  wrote %zu files to %s\n", r->written.size(), options.out_dir.c_str());
+  if (int status = check_replay_outputs(options, *r); status != 0) {
+    if (!r->passed()) {
+      for (const std::string& f : r->check_failures) std::fprintf(stderr, "svs replay: check failed: %s\n", f.c_str());
+    }
+    return status;
+  }
   if (!r->passed()) {
     for (const std::string& f : r->check_failures) std::fprintf(stderr, "svs replay: check failed: %s\n", f.c_str());
     return r->stopped_by.empty() ? 2 : stopped_exit_status();

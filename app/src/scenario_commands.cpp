@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <thread>
@@ -27,13 +28,48 @@ struct ReplayArgs {
   double max_duration_s = 0.0;
   double rate_hz = 0.0;
   double max_latency_ms = 0.0;
+  std::vector<std::string> udp;  // PROTO:PORT: what a capture file's ports carry
+  double every_s = 0.0;
+  std::string golden;
+  bool update_golden = false;
+  std::string baseline;
+  double timing_tolerance = 0.10;
 };
+
+// A scenario is "default" or a .toml file; anything else (a folder, a capture,
+// a candump log) is a recording.
+bool is_recording(const std::string& what) {
+  if (what == "default") return false;
+  std::error_code ec;
+  if (std::filesystem::is_directory(what, ec)) return true;
+  return std::filesystem::path(what).extension() != ".toml";
+}
 
 int run_replay_command(const ReplayArgs& a) {
   ReplayOptions o;
   o.scenario = a.scenario;
   o.out_dir = a.out_dir;
-  o.can_interface = a.can_interface;
+  // --can [PROTO:]IFACE: the interface CAN messages go out on; PROTO says what a bare candump log carries.
+  const auto colon = a.can_interface.find(':');
+  o.can_interface = colon == std::string::npos ? a.can_interface : a.can_interface.substr(colon + 1);
+  if (is_recording(a.scenario)) {
+    o.recording.path = a.scenario;
+    o.recording.udp = a.udp;
+    if (colon != std::string::npos) o.recording.can = a.can_interface.substr(0, colon);
+  } else if (!a.udp.empty()) {
+    std::fprintf(stderr, "svs: error: --udp says what a capture file's ports carry; a scenario names its own streams\n");
+    return 2;
+  }
+  o.size = a.size;
+  o.capture_every_s = a.every_s;
+  o.golden_dir = a.golden;
+  o.update_golden = a.update_golden;
+  o.baseline = a.baseline;
+  o.timing_tolerance = a.timing_tolerance;
+  if (o.update_golden && o.golden_dir.empty()) {
+    std::fprintf(stderr, "svs: error: --update-golden needs --golden DIR (the folder to write)\n");
+    return 2;
+  }
   o.max_duration_s = a.max_duration_s;
   o.frame_rate_hz = a.rate_hz;
   o.max_latency_ms = a.max_latency_ms;
@@ -42,6 +78,7 @@ int run_replay_command(const ReplayArgs& a) {
     std::fprintf(stderr, "svs: error: %s\n", s.error().message.c_str());
     return 1;
   }
+  o.display.source_path = a.config_path;  // a recording's display.toml is loaded under it
   o.size_from_scenario = a.size.empty();
   return command_replay(o);
 }
@@ -134,13 +171,25 @@ int run_sim_command(const SimArgs& a) {
 void add_replay_command(CLI::App& app) {
   auto a = std::make_shared<ReplayArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "replay", "fly a scenario through the real datalink into the display on a virtual clock; write frames, "
-                "contact sheet, frame-time plot and stats.json (docs/scenarios.md)");
-  cmd->add_option("scenario", a->scenario, "scenario file, or \"default\" (built in)");
+      "replay", "fly a scenario, or replay a recording, through the real datalink into the display on a virtual clock; "
+                "write frames, contact sheet, frame-time plot and stats.json; compare with golden frames and a timing "
+                "baseline (docs/scenarios.md, docs/replay-ci.md)");
+  cmd->add_option("scenario", a->scenario,
+                  "scenario file or \"default\" (built in); or a recording: a folder of svs record, a .pcap/.pcapng, a candump log");
   cmd->add_option("--out", a->out_dir, "output folder (created)");
   cmd->add_option("--config", a->config_path, "display configuration (TOML); terrain and size come from the scenario");
   cmd->add_option("--size", a->size, "override the scenario's image size, WIDTHxHEIGHT");
-  cmd->add_option("--can", a->can_interface, "SocketCAN interface for a scenario's CAN streams (e.g. vcan0)");
+  cmd->add_option("--can", a->can_interface,
+                  "[PROTO:]IFACE: SocketCAN interface for CAN streams (e.g. vcan0); PROTO: what a bare candump log carries");
+  cmd->add_option("--udp", a->udp, "PROTO:PORT[,...]: what a capture file's destination ports carry (overrides a manifest's)");
+  cmd->add_option("--every", a->every_s, "write a frame every this many seconds (default: the scenario's; recordings 1 s)")
+      ->check(CLI::Range(0.001, 1e6));
+  cmd->add_option("--golden", a->golden, "compare the written frames with this folder's; report in OUT/golden/ (exit 2 on a difference)");
+  cmd->add_flag("--update-golden", a->update_golden, "accept the written frames as the --golden folder's");
+  cmd->add_option("--baseline", a->baseline, "a stats.json: fail (exit 2) on a render-time regression beyond the noise");
+  cmd->add_option("--timing-tolerance", a->timing_tolerance,
+                  "regression when the median ratio's 95% interval lies above 1 + this (default 0.10)")
+      ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--max-duration", a->max_duration_s, "stop after this many simulated seconds");
   cmd->add_option("--max-latency-ms", a->max_latency_ms, "override the scenario's latency p99 bound (checks.max_latency_ms)")
       ->check(CLI::Range(1.0, 1e6));

@@ -11,16 +11,7 @@ set -u
 svs=$1 out=$2
 rm -rf "$out"; mkdir -p "$out"
 port=$(( 42000 + $$ % 5000 ))
-# Waits (up to 30 s: sanitizer builds on a loaded machine start slowly) until
-# something is bound to the UDP port.
-wait_bound() {
-  hex=$(printf '%04X' "$1")
-  for _ in $(seq 300); do
-    grep -qi ":$hex " /proc/net/udp /proc/net/udp6 2>/dev/null && return 0
-    sleep 0.1
-  done
-  echo "FAIL: nothing bound UDP port $1 within 30 s"; exit 1
-}
+. "$(dirname "$0")/../common/wait_bound.sh"
 
 "$svs" monitor --udp "xplane:$port" --for 60 >"$out/monitor.txt" 2>&1 &
 holder=$!

@@ -37,3 +37,11 @@ set_tests_properties(Svs.BenchOfACanScenarioSaysItIsUdpOnly PROPERTIES LABELS cl
   PASS_REGULAR_EXPRESSION "over CAN: svs bench sends over loopback UDP only")
 
 svs_script_tests_use_cache()
+
+# Replay-driven CI from a real recording (issue 20): svs sim live over loopback
+# UDP into svs record, two byte-identical replays of the recording, goldens from
+# the first (pass), a 2-degree heading alignment against them (fail, with the
+# diff report), and the render times against a baseline.
+add_test(NAME Svs.RecordingReplaysIdenticallyAndFailsOnAHeadingOffset
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_replay_recording.sh $<TARGET_FILE:svs> ${CMAKE_CURRENT_BINARY_DIR}/recording)
+set_tests_properties(Svs.RecordingReplaysIdenticallyAndFailsOnAHeadingOffset PROPERTIES LABELS "cli;replay;gl" TIMEOUT 300)

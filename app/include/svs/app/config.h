@@ -73,6 +73,7 @@ struct DatalinkSettings {
   std::string bind = "::";      // local address of the UDP endpoints
   std::string xplane_address = "127.0.0.1:49000";  // X-Plane's receive port: where xplane-rref endpoints subscribe
   datalink::FreshnessLimits freshness;  // [datalink.freshness]: when a held value becomes stale
+  double heading_alignment_deg = 0.0;   // the AHRS installation's heading correction, added to the received heading
   bool enabled() const { return !udp.empty() || !can.empty(); }
 };
 

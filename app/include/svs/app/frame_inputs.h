@@ -42,6 +42,9 @@ struct FrameInputs {
   std::shared_ptr<const datalink::HazardSet> hazards;
 };
 
-FrameInputs frame_inputs(const datalink::StateSnapshot& snap, const DisplayState& display);
+// heading_alignment_deg: the installation's AHRS heading correction
+// ([datalink] heading_alignment_deg), added to the received heading (attitude
+// and PFD alike; the GPS track is not the AHRS's and keeps its value).
+FrameInputs frame_inputs(const datalink::StateSnapshot& snap, const DisplayState& display, double heading_alignment_deg = 0.0);
 
 }  // namespace svs::app

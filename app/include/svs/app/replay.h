@@ -7,6 +7,10 @@
 // replay is therefore deterministic (same frames every run on one machine)
 // and runs as fast as the CPU allows. Writes selected frames, a contact sheet,
 // a frame-time plot and stats.json (docs/scenarios.md).
+//
+// The messages come from the simulator (a scenario) or from a recording of
+// `svs record` (or a tcpdump capture / candump log): each delivered at its
+// recorded time from the first, through the same sockets (docs/replay-ci.md).
 #pragma once
 
 #include <map>
@@ -18,11 +22,15 @@
 #include "svs/core/result.h"
 #include "svs/display/capture.h"
 #include "svs/app/config.h"
+#include "svs/app/recording.h"
 
 namespace svs::app {
 
 struct ReplayOptions {
   std::string scenario = "default";   // a scenario file, or "default"
+  RecordingSource recording;          // path set: replay this recording instead (docs/replay-ci.md)
+  std::string size;                   // a recording's WIDTHxHEIGHT override (scenarios: display.view with size_from_scenario)
+  double capture_every_s = 0.0;       // > 0: write a frame every so often (scenario default: its [capture]; recordings: 1 s)
   std::string out_dir;                // empty: write nothing (tests)
   app::Config display;            // render settings etc.; size and terrain come from the scenario
   bool size_from_scenario = true;     // false: keep display.view's size
@@ -34,6 +42,11 @@ struct ReplayOptions {
   bool data_layers = true;            // false: no trajectory/runway/weather layers (terrain + PFD only)
   double max_latency_ms = 0.0;        // > 0: override the scenario's latency bound
   bool progress = false;              // a progress line on a terminal (stderr)
+  // Replay-driven CI (command_replay, after the run; docs/replay-ci.md):
+  std::string golden_dir;             // compare the written frames with these; report in out_dir/golden/
+  bool update_golden = false;         // accept the written frames as golden_dir's
+  std::string baseline;               // a stats.json to compare the render times with
+  double timing_tolerance = 0.10;     // a regression beyond the noise: the median ratio's interval above 1 + this
 };
 
 struct LatencyStats {
