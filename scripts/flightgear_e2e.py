@@ -96,17 +96,12 @@ def stop(p):
         p.wait()
 
 
-def fly(a):
-    if not os.environ.get("DISPLAY"):
-        sys.exit("fly: DISPLAY is not set (run under Xvfb)")
-    cap = open(a.capture, "w")
-    samples = open(a.samples, "w")
-    socks = receivers({"fgfs": a.generic_port, "fgfs-native": a.native_port})  # before fgfs starts sending
-    counts = {}
+def start_fgfs(a):
+    """FlightGear's c172p in the air near a.airport, both outputs at a.rate, telnet, nothing drawn."""
     env = dict(os.environ, DBUS_FATAL_WARNINGS="0")
     env.setdefault("GALLIUM_DRIVER", "softpipe")  # llvmpipe (Mesa 22.3, LLVM 15) crashes compiling FlightGear's shaders
     cmd = [a.fgfs, "--fg-root=" + a.fg_root, "--aircraft=c172p", "--airport=" + a.airport, "--in-air",
-           "--altitude=3000", "--vc=100", "--heading=90", "--timeofday=noon",
+           "--altitude=3000", "--vc=100", "--heading=%g" % a.heading, "--timeofday=noon",
            "--generic=socket,out,%d,127.0.0.1,%d,udp,svs" % (a.rate, a.generic_port),
            "--native-fdm=socket,out,%d,127.0.0.1,%d,udp" % (a.rate, a.native_port),
            "--telnet=%d" % a.telnet_port, "--disable-sound", "--disable-splash-screen", "--geometry=320x240",
@@ -117,24 +112,66 @@ def fly(a):
     for m in ("terrain", "models", "aircraft", "clouds", "lights", "particles"):
         cmd.append("--prop:/sim/rendering/draw-mask/%s=false" % m)
     log = open(a.log, "w")
-    fg = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+    return subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+
+
+def wait_running(a, fg, idle):
+    """Telnet to FlightGear once it listens, and wait until its scenery is loaded; idle(s) runs meanwhile."""
+    tn = None
+    t0 = time.time()
+    while tn is None:
+        idle(1)
+        if fg.poll() is not None:
+            sys.exit("fgfs exited with %d during start-up (see %s)" % (fg.returncode, a.log))
+        try:
+            tn = Telnet(a.telnet_port, 1)
+        except OSError:
+            if time.time() - t0 > a.startup_s:
+                sys.exit("fgfs telnet did not open in %d s" % a.startup_s)
+    while tn.get_many(["/sim/sceneryloaded"])[0] != "true":
+        idle(1)
+    idle(5)
+    print("fgfs running after %.0f s" % (time.time() - t0), flush=True)
+    return tn
+
+
+def record(a):
+    """A real FlightGear flight recorded by `svs record` (the command after "--"): FlightGear starts,
+    the recorder starts once the scenery is loaded, the c172p flies a gentle left turn for a.fly_s
+    seconds, then the recorder gets SIGINT and writes its manifest."""
+    if not os.environ.get("DISPLAY"):
+        sys.exit("record: DISPLAY is not set (run under Xvfb)")
+    fg = start_fgfs(a)
+    rec = None
     try:
-        tn = None
-        t0 = time.time()
-        while tn is None:
-            drain(socks, cap, counts, time.time() + 1)
-            if fg.poll() is not None:
-                sys.exit("fgfs exited with %d during start-up (see %s)" % (fg.returncode, a.log))
-            try:
-                tn = Telnet(a.telnet_port, 1)
-            except OSError:
-                if time.time() - t0 > a.startup_s:
-                    sys.exit("fgfs telnet did not open in %d s" % a.startup_s)
-        # Wait for the FDM to run (scenery loaded, aircraft placed).
-        while tn.get_many(["/sim/sceneryloaded"])[0] != "true":
-            drain(socks, cap, counts, time.time() + 1)
-        drain(socks, cap, counts, time.time() + 5)
-        print("fgfs running after %.0f s" % (time.time() - t0), flush=True)
+        tn = wait_running(a, fg, time.sleep)
+        rec = subprocess.Popen(a.jsbsim_cmd)
+        time.sleep(1)
+        tn.set("/controls/flight/aileron", "-0.08")  # bank into a left turn: the terrain moves across the view
+        time.sleep(a.fly_s / 2)
+        tn.set("/controls/flight/aileron", "0.05")
+        time.sleep(a.fly_s / 2)
+        rec.send_signal(signal.SIGINT)
+        rc = rec.wait(30)
+        rec = None
+        if rc != 0:
+            sys.exit("svs record exited with %d" % rc)
+    finally:
+        if rec is not None:
+            rec.kill()
+        stop(fg)
+
+
+def fly(a):
+    if not os.environ.get("DISPLAY"):
+        sys.exit("fly: DISPLAY is not set (run under Xvfb)")
+    cap = open(a.capture, "w")
+    samples = open(a.samples, "w")
+    socks = receivers({"fgfs": a.generic_port, "fgfs-native": a.native_port})  # before fgfs starts sending
+    counts = {}
+    fg = start_fgfs(a)
+    try:
+        tn = wait_running(a, fg, lambda secs: drain(socks, cap, counts, time.time() + secs))
         for phase, secs in (("flying", a.fly_s), ("frozen", a.frozen_s)):
             if phase == "frozen":
                 tn.set("/sim/freeze/master", "true")
@@ -288,11 +325,12 @@ def compare_jsbsim(a):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("mode", choices=["fly", "jsbsim", "compare", "compare-jsbsim"])
+    ap.add_argument("mode", choices=["fly", "record", "jsbsim", "compare", "compare-jsbsim"])
     ap.add_argument("--fgfs", default="/usr/games/fgfs")
     ap.add_argument("--fg-root", default="/usr/share/games/flightgear")
     ap.add_argument("--airport", default="PHLI")
     ap.add_argument("--rate", type=int, default=10)
+    ap.add_argument("--heading", type=float, default=90)
     ap.add_argument("--generic-port", type=int, default=5500)
     ap.add_argument("--native-port", type=int, default=5501)
     ap.add_argument("--telnet-port", type=int, default=5401)
@@ -308,9 +346,11 @@ def main():
     argv = sys.argv[1:]
     rest = argv.index("--") if "--" in argv else len(argv)
     a = ap.parse_args(argv[:rest])
-    a.jsbsim_cmd = argv[rest + 1:]  # jsbsim: the command after "--"
+    a.jsbsim_cmd = argv[rest + 1:]  # jsbsim, record: the command after "--"
     if a.mode == "fly":
         fly(a)
+    elif a.mode == "record":
+        record(a)
     elif a.mode == "jsbsim":
         jsbsim(a)
     elif a.mode == "compare-jsbsim":

@@ -1,7 +1,7 @@
 find_package(ZLIB REQUIRED)
 svs_add_test(test_datalink
   SOURCES test_state_store.cpp test_magnetic_model.cpp test_gdl90.cpp test_can_codecs.cpp test_sim_codecs.cpp test_flightgear_native.cpp test_weather.cpp
-          test_fisb.cpp test_candump.cpp test_ingest.cpp test_plausibility.cpp test_udp.cpp test_xplane_rref.cpp
+          test_fisb.cpp test_candump.cpp test_ingest.cpp test_plausibility.cpp test_udp.cpp test_xplane_rref.cpp test_pcap.cpp
   LIBS svs::datalink ZLIB::ZLIB
   LABELS datalink)
 

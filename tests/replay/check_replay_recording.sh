@@ -109,6 +109,8 @@ sleep 0.5; kill -INT "$dumper"; wait "$dumper"
 cat "$out/tcpdump.txt"
 captured=$(sed -n 's/^\([0-9]*\) packets captured.*/\1/p' "$out/tcpdump.txt")
 [ "${captured:-0}" -gt 50 ] || fail "tcpdump captured ${captured:-no} packets"
+"$svs" replay "$out/tcpdump.pcap" --out "$out/no-ports" >"$out/no-ports.txt" 2>&1 && fail "a bare capture replayed without --udp"
+grep -q "give --udp PROTO:PORT" "$out/no-ports.txt" || { cat "$out/no-ports.txt"; fail "no hint to give --udp"; }
 "$svs" replay "$out/tcpdump.pcap" --udp "xplane:$px,gdl90:$pg" --config "$out/display.toml" --size 256x192 --rate 10 \
   --every 1 --out "$out/tcpdump-replay" >"$out/tcpdump-replay.txt" 2>&1 || { cat "$out/tcpdump-replay.txt"; fail "replay of the tcpdump capture"; }
 cat "$out/tcpdump-replay.txt"
