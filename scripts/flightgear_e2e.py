@@ -100,14 +100,17 @@ def start_fgfs(a):
     """FlightGear's c172p in the air near a.airport, both outputs at a.rate, telnet, nothing drawn."""
     env = dict(os.environ, DBUS_FATAL_WARNINGS="0")
     env.setdefault("GALLIUM_DRIVER", "softpipe")  # llvmpipe (Mesa 22.3, LLVM 15) crashes compiling FlightGear's shaders
-    cmd = [a.fgfs, "--fg-root=" + a.fg_root, "--aircraft=c172p", "--airport=" + a.airport, "--in-air",
-           "--altitude=3000", "--vc=100", "--heading=%g" % a.heading, "--timeofday=noon",
+    where = ["--lat=%g" % a.lat, "--lon=%g" % a.lon] if a.lat is not None else ["--airport=" + a.airport]
+    cmd = [a.fgfs, "--fg-root=" + a.fg_root, "--aircraft=c172p"] + where + ["--in-air",
+           "--altitude=%g" % a.altitude, "--vc=100", "--heading=%g" % a.heading, "--timeofday=noon",
            "--generic=socket,out,%d,127.0.0.1,%d,udp,svs" % (a.rate, a.generic_port),
            "--native-fdm=socket,out,%d,127.0.0.1,%d,udp" % (a.rate, a.native_port),
            "--telnet=%d" % a.telnet_port, "--disable-sound", "--disable-splash-screen", "--geometry=320x240",
            "--disable-terrasync", "--disable-ai-models", "--disable-clouds", "--fog-fastest",
            "--disable-random-objects", "--disable-random-vegetation", "--disable-random-buildings",
            "--prop:/sim/rendering/shaders/quality-level=0"]
+    if a.elevator_trim is not None:
+        cmd.append("--prop:/controls/flight/elevator-trim=%g" % a.elevator_trim)
     # Nothing needs drawing: the display is the SVS. Frame rate with softpipe rises from ~1 to the I/O rate.
     for m in ("terrain", "models", "aircraft", "clouds", "lights", "particles"):
         cmd.append("--prop:/sim/rendering/draw-mask/%s=false" % m)
@@ -137,7 +140,7 @@ def wait_running(a, fg, idle):
 
 def record(a):
     """A real FlightGear flight recorded by `svs record` (the command after "--"): FlightGear starts,
-    the recorder starts once the scenery is loaded, the c172p flies a gentle left turn for a.fly_s
+    the recorder starts once the scenery is loaded, the c172p banks gently right and back for a.fly_s
     seconds, then the recorder gets SIGINT and writes its manifest."""
     if not os.environ.get("DISPLAY"):
         sys.exit("record: DISPLAY is not set (run under Xvfb)")
@@ -147,9 +150,9 @@ def record(a):
         tn = wait_running(a, fg, time.sleep)
         rec = subprocess.Popen(a.jsbsim_cmd)
         time.sleep(1)
-        tn.set("/controls/flight/aileron", "-0.08")  # bank into a left turn: the terrain moves across the view
+        tn.set("/controls/flight/aileron", "0.03")  # a gentle right bank: the terrain moves across the view
         time.sleep(a.fly_s / 2)
-        tn.set("/controls/flight/aileron", "0.05")
+        tn.set("/controls/flight/aileron", "-0.03")
         time.sleep(a.fly_s / 2)
         rec.send_signal(signal.SIGINT)
         rc = rec.wait(30)
@@ -331,6 +334,10 @@ def main():
     ap.add_argument("--airport", default="PHLI")
     ap.add_argument("--rate", type=int, default=10)
     ap.add_argument("--heading", type=float, default=90)
+    ap.add_argument("--altitude", type=float, default=3000)
+    ap.add_argument("--lat", type=float)  # with --lon: start there instead of at --airport
+    ap.add_argument("--lon", type=float)
+    ap.add_argument("--elevator-trim", type=float)
     ap.add_argument("--generic-port", type=int, default=5500)
     ap.add_argument("--native-port", type=int, default=5501)
     ap.add_argument("--telnet-port", type=int, default=5401)

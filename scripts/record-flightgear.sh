@@ -2,10 +2,10 @@
 # Records a real FlightGear flight as an svs recording (docs/replay-ci.md).
 # Opt-in, like scripts/flightgear-e2e.sh: Debian's flightgear package (about
 # 1.8 GB) is installed when missing. FlightGear 2020.3 flies the c172p at
-# 3,000 ft from Lihue (PHLI, Kauai) west towards the mountains, sending both its
+# 5,500 ft north-west of Lihue (Kauai) towards Waialeale, sending both its
 # generic protocol (sim/flightgear/svs.xml, port 5500) and its native FDM (port
 # 5501) at 30 Hz; once its scenery is loaded `svs record` records both for
-# SECONDS while the aircraft banks left and back, with the Kauai DEM named in the
+# SECONDS while the aircraft banks gently right and back, with the Kauai DEM named in the
 # manifest. Runs under its own Xvfb.
 #
 #   bash scripts/record-flightgear.sh OUT_DIR [SECONDS]     (default 20; root or sudo)
@@ -36,6 +36,8 @@ for n in $(seq 110 119); do
 done
 [[ -n $XVFB ]] || { echo "record-flightgear: no free X display in :110..:119"; exit 1; }
 sleep 1
-DISPLAY=$DISP python3 scripts/flightgear_e2e.py record --heading 270 --rate 30 --log "$OUT.fgfs.log" --fly-s "$SECS" -- \
+LOG=${TMPDIR:-/tmp}/record-flightgear.fgfs.log
+DISPLAY=$DISP python3 scripts/flightgear_e2e.py record --lat 22.05 --lon -159.36 --altitude 5500 --heading 280 \
+  --elevator-trim "${SVS_FG_TRIM:-0.05}" --rate 30 --log "$LOG" --fly-s "$SECS" -- \
   "$SVS" record --udp "fgfs-native:5501,fgfs:5500" --dem "$DEM" --out-dir "$OUT"
 echo "record-flightgear: $(du -sh "$OUT" | cut -f1) in $OUT"

@@ -29,6 +29,8 @@
 #include "svs/symbology/pfd.h"
 #include "svs/symbology/text.h"
 
+#include "svs/core/units.h"
+
 namespace svs::app {
 namespace {
 
@@ -307,9 +309,8 @@ int command_run(const app::Config& cfg) {
       // Track and vertical speed as a GPS receiver derives them: from successive fixes.
       if (previous_fix && t_s > previous_fix_t_s) {
         const double dt_s = t_s - previous_fix_t_s;
-        const double north_m = (state.position.lat_deg - previous_fix->lat_deg) * 111320.0;
-        const double east_m = (state.position.lon_deg - previous_fix->lon_deg) * 111320.0 *
-                              std::cos(state.position.lat_deg * 3.14159265358979323846 / 180.0);
+        const double north_m = (state.position.lat_deg - previous_fix->lat_deg) * units::metres_per_deg_lat(state.position.lat_deg);
+        const double east_m = (state.position.lon_deg - previous_fix->lon_deg) * units::metres_per_deg_lon(state.position.lat_deg);
         const std::array<datalink::Sample, 2> derived{
             datalink::Sample(datalink::ValueId::kTrack,
                              std::fmod(std::atan2(east_m, north_m) * 180.0 / 3.14159265358979323846 + 360.0, 360.0),

@@ -91,11 +91,7 @@ void FrameLoop::keep_mesh_around_eye() {
     // no DEM within radius_m of it.
     const display::AircraftPose& p = camera_.pose();
     const terrain::DemGrid& dem = scene_.dem;
-    const double dlat = cfg_.terrain.radius_m / 111320.0;
-    const double dlon = dlat / std::max(0.01, std::cos(glm::radians(p.lat_deg)));
-    const bool far_off = dem.width > 1 &&
-                         (p.lat_deg > dem.lat_north_deg + dlat || p.lat_deg < dem.lat_south_deg - dlat ||
-                          p.lon_deg < dem.lon_west_deg - dlon || p.lon_deg > dem.lon_east_deg + dlon);
+    const bool far_off = dem.width > 1 && !terrain::dem_within(dem, p.lat_deg, p.lon_deg, cfg_.terrain.radius_m);
     if (far_off != state_.outside_terrain) {
       spdlog::warn("{}: {}", options_.log_name,
                    far_off ? "terrain unavailable here: no DEM within radius_m of the aircraft" : "terrain available again");

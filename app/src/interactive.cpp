@@ -12,7 +12,6 @@ namespace svs::app {
 // Moved from display/ with the program: the renderer's vocabulary unqualified.
 using namespace svs::display;  // NOLINT(google-build-using-namespace)
 namespace {
-constexpr double kMetresPerDegLat = 111320.0;
 
 double wrap360(double d) {
   d = std::fmod(d, 360.0);
@@ -21,8 +20,8 @@ double wrap360(double d) {
 
 // Local flat-earth offsets: fine over a tour leg or a frame's movement.
 void move(AircraftPose& p, double north_m, double east_m) {
-  p.lat_deg += north_m / kMetresPerDegLat;
-  p.lon_deg += east_m / (kMetresPerDegLat * std::max(0.01, std::cos(p.lat_deg * units::kDeg)));
+  p.lat_deg += north_m / units::metres_per_deg_lat(p.lat_deg);
+  p.lon_deg += east_m / units::metres_per_deg_lon(p.lat_deg);
 }
 
 bool* toggle_for(Action a, RenderSettings& r) {
@@ -145,8 +144,8 @@ Tour::Tour(std::vector<Waypoint> waypoints, double speed_kt) : speed_mps_(std::m
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const Waypoint& a = waypoints[i];
     const Waypoint& b = waypoints[(i + 1) % waypoints.size()];  // the last leg closes the loop
-    const double north = (b.lat_deg - a.lat_deg) * kMetresPerDegLat;
-    const double east = (b.lon_deg - a.lon_deg) * kMetresPerDegLat * std::cos(a.lat_deg * units::kDeg);
+    const double north = (b.lat_deg - a.lat_deg) * units::metres_per_deg_lat(a.lat_deg);
+    const double east = (b.lon_deg - a.lon_deg) * units::metres_per_deg_lon(a.lat_deg);
     const double ground = std::hypot(north, east);
     if (ground < 1.0) continue;
     const double climb_m = (b.altitude_ft_msl - a.altitude_ft_msl) * units::kFeetToMetres;

@@ -8,6 +8,7 @@
 #include <deque>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -395,7 +396,7 @@ Result<ReplayResult> run_plan(ReplayPlan plan, const ReplayOptions& options, Tim
     if (!frame) return frame.error();
     const double render_ms = seconds_between(frame->inputs_done, frame->finished) * 1000.0;
     result.frame_ms.push_back(render_ms);
-    result.frame_log.push_back({t, render_ms, frame->inputs.pose.has_value(), symbology::pfd_flags(frame->inputs.pfd)});
+    result.frame_log.push_back({t, render_ms, frame->inputs.pose.has_value(), symbology::pfd_flags(frame->inputs.pfd), frame->terrain_drawn});
     if (render_ms > period_s * 1000.0) ++result.over_budget;
     // TERRAIN UNAVAILABLE on the next frame, as in svs run.
     if (Status s = loop.read_coverage(static_cast<std::uint64_t>(k)); !s) return s.error();
@@ -522,6 +523,23 @@ Result<ReplayResult> run_plan(ReplayPlan plan, const ReplayOptions& options, Tim
   }
   j += "\n  ],\n";
   j += "  \"unexplained_decode_errors\": " + std::to_string(result.unexplained_decode_errors) + ",\n";
+  // What the pilot was shown: frames without the synthetic terrain, and each annunciation's frame count
+  // (a recording's gaps show here as stale values and flags).
+  {
+    std::map<std::string, std::int64_t> shown;
+    std::int64_t without_terrain = 0;
+    for (const ReplayFrame& f : result.frame_log) {
+      without_terrain += !f.terrain_shown;
+      for (const std::string& flag : f.flags) ++shown[flag];
+    }
+    j += "  \"frames_without_terrain\": " + std::to_string(without_terrain) + ",\n  \"annunciated_frames\": {";
+    bool first = true;
+    for (const auto& [flag, n] : shown) {
+      j += std::string(first ? "" : ", ") + display::json_string(flag) + ": " + std::to_string(n);
+      first = false;
+    }
+    j += "},\n";
+  }
   j += "  \"failures\": [";
   for (std::size_t i = 0; i < result.failure_timeline.size(); ++i) {
     j += std::string(i ? ", " : "") + "{\"t_s\": " + json_number(result.failure_timeline[i].first) +

@@ -20,17 +20,10 @@
 
 #include <glm/geometric.hpp>
 
+#include "svs/core/units.h"
+
 namespace svs::terrain {
 namespace {
-
-// Lengths of a degree on WGS84 (series in latitude, good to ~1 m per degree);
-// only used to size the window, not for any position.
-double metres_per_deg_lat(double lat_rad) {
-  return 111132.954 - 559.822 * std::cos(2.0 * lat_rad) + 1.175 * std::cos(4.0 * lat_rad);
-}
-double metres_per_deg_lon(double lat_rad) {
-  return 111412.84 * std::cos(lat_rad) - 93.5 * std::cos(3.0 * lat_rad);
-}
 
 // Vertices along one axis covering `span` sample steps with a stride: the
 // last vertex is clamped onto the window edge, so the mesh always covers the
@@ -44,6 +37,13 @@ std::size_t triangles_for(int col_span, int row_span, int stride) {
 }
 
 }  // namespace
+
+bool dem_within(const DemGrid& dem, double lat_deg, double lon_deg, double radius_m) {
+  const double half_lat_deg = radius_m / units::metres_per_deg_lat(lat_deg);
+  const double half_lon_deg = radius_m / units::metres_per_deg_lon(lat_deg);
+  return !(lat_deg - half_lat_deg > dem.lat_north_deg || lat_deg + half_lat_deg < dem.lat_south_deg ||
+           lon_deg + half_lon_deg < dem.lon_west_deg || lon_deg - half_lon_deg > dem.lon_east_deg);
+}
 
 Result<GridMesh> build_grid_mesh(const DemGrid& dem, const LocalFrame& frame,
                                  const GridMeshOptions& options) {
@@ -62,15 +62,13 @@ Result<GridMesh> build_grid_mesh(const DemGrid& dem, const LocalFrame& frame,
   if (options.max_triangles < 2) return fail("triangle budget below 2");
 
   // ---- window in sample indices, widened outward to whole samples, clipped ----
-  const double lat_rad = options.center_lat_deg * std::numbers::pi / 180.0;
-  const double half_lat_deg = options.radius_m / metres_per_deg_lat(lat_rad);
-  const double half_lon_deg = options.radius_m / metres_per_deg_lon(lat_rad);
+  const double half_lat_deg = options.radius_m / units::metres_per_deg_lat(options.center_lat_deg);
+  const double half_lon_deg = options.radius_m / units::metres_per_deg_lon(options.center_lat_deg);
   const double lat_top = options.center_lat_deg + half_lat_deg;
   const double lat_bottom = options.center_lat_deg - half_lat_deg;
   const double lon_left = options.center_lon_deg - half_lon_deg;
   const double lon_right = options.center_lon_deg + half_lon_deg;
-  if (lat_bottom > dem.lat_north_deg || lat_top < dem.lat_south_deg || lon_right < dem.lon_west_deg ||
-      lon_left > dem.lon_east_deg) {
+  if (!dem_within(dem, options.center_lat_deg, options.center_lon_deg, options.radius_m)) {
     return fail("window around " + std::to_string(options.center_lat_deg) + ", " +
                 std::to_string(options.center_lon_deg) + " does not overlap the DEM");
   }

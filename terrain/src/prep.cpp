@@ -25,18 +25,14 @@
 #include "svs/terrain/mosaic.h"
 #include "svs/terrain/pyramid.h"
 
+#include "svs/core/units.h"
+
 namespace svs::terrain {
 namespace {
 
 constexpr double kEarthRadiusM = 6371008.8;
 constexpr std::size_t kSamples = static_cast<std::size_t>(kTileSamples) * kTileSamples;
 
-double metres_per_deg_lat(double lat_rad) {
-  return 111132.954 - 559.822 * std::cos(2.0 * lat_rad) + 1.175 * std::cos(4.0 * lat_rad);
-}
-double metres_per_deg_lon(double lat_rad) {
-  return std::max(1.0, 111412.84 * std::cos(lat_rad) - 93.5 * std::cos(3.0 * lat_rad));
-}
 
 bool cancel_requested(const PrepOptions& options) { return options.cancelled && options.cancelled(); }
 
@@ -350,12 +346,12 @@ Result<RegionResult> PyramidWriter::append_region(const DemGrid& dem, const std:
   while ((kTileCells << info.max_level) < cells) ++info.max_level;
 
   Mosaic m{dem, {}, 0.0};
-  const double mid_lat = 0.5 * (dem.lat_north_deg + dem.lat_south_deg) * std::numbers::pi / 180.0;
-  m.metres_per_row = std::abs(dem.lat_step_deg()) * metres_per_deg_lat(mid_lat);
+  const double mid_lat_deg = 0.5 * (dem.lat_north_deg + dem.lat_south_deg);
+  m.metres_per_row = std::abs(dem.lat_step_deg()) * units::metres_per_deg_lat(mid_lat_deg);
   m.metres_per_col.resize(static_cast<std::size_t>(dem.height));
   for (int r = 0; r < dem.height; ++r) {
     m.metres_per_col[static_cast<std::size_t>(r)] =
-        std::abs(dem.lon_step_deg()) * metres_per_deg_lon(dem.row_lat_deg(r) * std::numbers::pi / 180.0);
+        std::abs(dem.lon_step_deg()) * units::metres_per_deg_lon(dem.row_lat_deg(r));
   }
   const std::vector<std::uint8_t> horizons = horizon_map(m, options, threads);
   const auto cancelled = [&](const char* stage) {

@@ -45,3 +45,13 @@ svs_script_tests_use_cache()
 add_test(NAME Svs.RecordingReplaysIdenticallyAndFailsOnAHeadingOffset
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_replay_recording.sh $<TARGET_FILE:svs> ${CMAKE_CURRENT_BINARY_DIR}/recording)
 set_tests_properties(Svs.RecordingReplaysIdenticallyAndFailsOnAHeadingOffset PROPERTIES LABELS "cli;replay;gl" TIMEOUT 300)
+
+# A real FlightGear flight (scripts/record-flightgear.sh: FlightGear 2020.3's
+# c172p from Lihue towards Kauai's mountains, native FDM and the generic svs
+# protocol at 30 Hz) replayed against its committed goldens, as a CI job would
+# (docs/replay-ci.md). The manifest names the Kauai DEM: 77 without ../shared.
+add_test(NAME Svs.FlightGearRecordingMatchesItsGoldens
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_recording_goldens.sh $<TARGET_FILE:svs>
+          ${CMAKE_CURRENT_SOURCE_DIR}/recordings/flightgear-phli ${CMAKE_CURRENT_BINARY_DIR}/flightgear-phli
+          ${SVS_SHARED_DATA_DIR}/dem/N22W160.hgt)
+set_tests_properties(Svs.FlightGearRecordingMatchesItsGoldens PROPERTIES LABELS "cli;replay;gl" TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -2,6 +2,7 @@
 # check_replay_recording.sh SVS OUT_DIR — replay-driven CI end to end (issue 20):
 #  1. `svs sim default` sends live over loopback UDP while `svs record` records
 #     it (a second recorder on the same ports is refused: the ports are exclusive);
+#     the sender is stopped for 1.5 s: the gap replays as stale, annunciated frames;
 #  2. `svs replay RECORDING` twice: byte-identical frames;
 #  3. goldens made from the first run (--update-golden); the second run against
 #     them passes, with its report;
@@ -36,8 +37,10 @@ wait_bound "$pw"
 "$svs" record --udp "xplane:$px" --for 1 --out-dir "$out/rec-second" >"$out/record-second.txt" 2>&1 \
   && fail "a second recorder on port $px was let in"
 grep -q "held by pid $recorder" "$out/record-second.txt" || { cat "$out/record-second.txt"; fail "the port's holder is not named"; }
-timeout -s INT 8 "$svs" sim default --udp 127.0.0.1 --port "xplane:$px" --port "gdl90:$pg" --port "weather:$pw" \
-  >"$out/sim.txt" 2>&1
+# The sender stops for 1.5 s after 3 s (SIGSTOP): a real gap in the recording.
+"$svs" sim default --udp 127.0.0.1 --port "xplane:$px" --port "gdl90:$pg" --port "weather:$pw" >"$out/sim.txt" 2>&1 &
+sender=$!
+sleep 3; kill -STOP "$sender"; sleep 1.5; kill -CONT "$sender"; sleep 3.5; kill -INT "$sender"; wait "$sender"
 wait "$recorder" || { cat "$out/record.txt"; fail "svs record exited non-zero"; }
 cat "$out/record.txt"
 grep -q " 0 write errors, 0 dropped" "$out/record.txt" || fail "the recording lost messages"
@@ -58,6 +61,10 @@ for f in "$out"/run1/frame-[0-9]*.png; do
   cmp -s "$f" "$out/run2/$(basename "$f")" || fail "$(basename "$f") differs between two replays"
 done
 grep -q '"recording": "rec"' "$out/run1/stats.json" || fail "stats.json does not name the recording"
+# The gap shows as what it is: frames without the terrain, stale values annunciated.
+gap=$(sed -n 's/.*"frames_without_terrain": \([0-9]*\).*/\1/p' "$out/run1/stats.json")
+[ "${gap:-0}" -ge 5 ] || { grep -A2 annunciated "$out/run1/stats.json"; fail "the 1.5 s gap left ${gap:-no} frames without terrain"; }
+grep -q '"annunciated_frames": {"' "$out/run1/stats.json" || fail "no annunciation during the gap"
 
 # 3. Goldens from run 1; run 3 against them passes.
 replay accept --golden "$out/golden" --update-golden || { cat "$out/accept.txt"; fail "--update-golden"; }

@@ -66,6 +66,7 @@ struct ReplayFrame {
   double render_ms = 0.0;
   bool terrain_drawn = false;       // attitude and position good: the synthetic view is up
   std::vector<std::string> flags;   // the PFD's annunciations, e.g. "ATT FAIL", "SVS UNAVAILABLE"
+  bool terrain_shown = false;       // the frame drew the synthetic terrain (every removal cause and the SVS switch applied)
 };
 
 struct ReplayResult {

@@ -39,6 +39,10 @@ struct GridMesh {
 };
 
 // Error kRange when the window does not overlap the DEM.
+// Whether any of the DEM lies within radius_m (a square window) of the point:
+// the grid mesh's window test, also the LOD path's "terrain available here".
+bool dem_within(const DemGrid& dem, double lat_deg, double lon_deg, double radius_m);
+
 Result<GridMesh> build_grid_mesh(const DemGrid& dem, const LocalFrame& frame,
                                  const GridMeshOptions& options);
 
