@@ -1,3 +1,4 @@
+find_package(ZLIB REQUIRED)
 # The svs program: subcommands, the whole-program configuration, the frame
 # loop shared by run / replay / bench / soak, the gallery, interactive controls and
 # the datalink, terrain and weather tools. A library so the replay-driven
@@ -22,6 +23,7 @@ add_library(svs_app STATIC
   src/replay.cpp
   src/replay_check.cpp
   src/recording.cpp
+  src/nexrad_weather.cpp
   src/bench.cpp
   src/soak.cpp
   src/scenario_commands.cpp
@@ -39,7 +41,7 @@ set_source_files_properties(src/bench.cpp PROPERTIES COMPILE_DEFINITIONS SVS_SOU
 set_source_files_properties(src/record.cpp PROPERTIES COMPILE_DEFINITIONS SVS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(svs_app
   PUBLIC svs::core svs::display svs::datalink svs::sim svs::sim_weather svs::terrain svs::symbology CLI11::CLI11
-  PRIVATE svs_warnings tomlplusplus::tomlplusplus spdlog::spdlog)
+  PRIVATE svs_warnings tomlplusplus::tomlplusplus spdlog::spdlog ZLIB::ZLIB)
 
 add_executable(svs src/main.cpp)
 target_link_libraries(svs PRIVATE svs_app svs_warnings CLI11::CLI11 spdlog::spdlog)

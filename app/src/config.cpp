@@ -510,6 +510,9 @@ void add_weather_fields(std::vector<ConfigField>& f) {
   auto w = [](auto& c) -> auto& { return c.render.weather; };
   f.push_back(text("weather", "file", "weather", "weather to show: a .svwx file from `svs weather` (render, run, gallery)",
                    [](auto& c) -> auto& { return c.weather_file; }));
+  f.push_back(text("weather", "uat_file", "uat",
+                   "a dump978 or Stratux capture (.txt or .txt.gz): its FIS-B NEXRAD blocks drawn as the weather, around the camera",
+                   [](auto& c) -> auto& { return c.uat_file; }));
   f.push_back(boolean("weather", "enabled", "", "weather layers (drawn once weather data is set)",
                       [w](auto& c) -> auto& { return w(c).enabled; }));
   f.push_back(boolean("weather", "intrinsic", "", "colour the terrain by the weather value",

@@ -84,6 +84,7 @@ FrameInputs frame_inputs(const datalink::StateSnapshot& snap, const DisplayState
   in.traffic = traffic_from(snap);
   in.weather_grid = snap.weather_grid;
   in.hazards = snap.hazards;
+  in.nexrad = snap.nexrad;
   return in;
 }
 

@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "svs/app/layers.h"
+#include "svs/app/nexrad_weather.h"
 #include "svs/core/units.h"
 #include "svs/symbology/pfd.h"
 
@@ -31,6 +32,16 @@ symbology::Overlay pfd_overlay(const display::Camera& camera, const symbology::P
 }
 
 Result<sim::WeatherProducts> load_weather(const Config& cfg) {
+  if (!cfg.uat_file.empty()) {
+    if (!cfg.weather_file.empty()) return make_error(ErrorCode::kConfig, "weather: give file or uat_file, not both");
+    auto cap = read_uat_capture(cfg.uat_file);
+    if (!cap) return cap.error();
+    if (cap->bad_lines > 0) spdlog::warn("{}: {} malformed lines, the first {}", cfg.uat_file, cap->bad_lines, cap->first_error);
+    const NexradWeather w = nexrad_weather(cap->blocks, {.centre = std::array<double, 2>{cfg.camera.lat_deg, cfg.camera.lon_deg}});
+    spdlog::info("{}: {} NEXRAD blocks from {} uplinks, {} within {:.0f} km of the camera", cfg.uat_file, cap->blocks.size(),
+                 cap->uplinks, w.blocks_used, NexradGridOptions{}.radius_km);
+    return sim::WeatherProducts{w.grid, w.hazards};
+  }
   if (cfg.weather_file.empty()) return sim::WeatherProducts{};
   return sim::read_weather_file(cfg.weather_file);
 }
@@ -158,7 +169,21 @@ Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const 
   if (options_.layers) {
     traffic_ = in.traffic;
     // The datalink's weather replaces the configured file's once it has some.
-    if (in.weather_grid || in.hazards) weather_ = {in.weather_grid, in.hazards};
+    if (in.weather_grid || in.hazards) {
+      weather_ = {in.weather_grid, in.hazards};
+    } else if (in.nexrad && in.pose) {
+      // FIS-B: the mosaic around the aircraft, again when new blocks came or it moved a quarter of the grid.
+      const double moved_km = nexrad_centre_ ? std::hypot((in.pose->lat_deg - (*nexrad_centre_)[0]) * units::metres_per_deg_lat(in.pose->lat_deg),
+                                                          (in.pose->lon_deg - (*nexrad_centre_)[1]) * units::metres_per_deg_lon(in.pose->lat_deg)) / 1000.0
+                                             : 0.0;
+      const NexradGridOptions grid_options{.centre = std::array<double, 2>{in.pose->lat_deg, in.pose->lon_deg}};
+      if (in.nexrad != nexrad_mosaic_ || moved_km > grid_options.radius_km / 4.0) {
+        const NexradWeather w = nexrad_weather(*in.nexrad, grid_options);
+        weather_ = {w.grid, w.hazards};
+        nexrad_mosaic_ = in.nexrad;
+        nexrad_centre_ = grid_options.centre;
+      }
+    }
   }
   if (in.pose) place_eye(*in.pose);
   keep_mesh_around_eye();

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "svs/app/datalink_options.h"
+#include "svs/app/nexrad_weather.h"
 #include "svs/datalink/candump.h"
 #include "svs/datalink/ingest.h"
 #include "svs/datalink/snapshot_json.h"
@@ -19,6 +20,7 @@ struct MonitorOptions {
   std::vector<std::string> udp;
   std::vector<std::string> can;
   std::string candump;
+  std::string uat;
   std::string bind = "::";
   std::string xplane_address = "127.0.0.1:49000";
   double for_s = 0.0;
@@ -83,6 +85,36 @@ int run_monitor(const MonitorOptions& o) {
       ingest.can_frame((*rec)->frame, Clock::now());
     }
   }
+  if (!o.uat.empty()) {
+    // A dump978 / Stratux capture: its FIS-B NEXRAD blocks into the store (the last line shows them).
+    auto cap = read_uat_capture(o.uat);
+    if (!cap) {
+      std::fprintf(stderr, "svs monitor: %s\n", cap.error().message.c_str());
+      return 1;
+    }
+    const auto src = store.add_source({"uat:" + o.uat, datalink::default_priority(datalink::Protocol::kGdl90), 0.0, datalink::Protocol::kGdl90});
+    std::vector<datalink::NexradBlock> blocks;
+    double n = -90, s = 90, w = 180, e = -180;
+    int max_level = 0;
+    for (const auto& [key, b] : cap->blocks) {
+      blocks.push_back(b);
+      n = std::max(n, b.north_lat_deg);
+      s = std::min(s, b.north_lat_deg - b.lat_size_deg);
+      w = std::min(w, b.west_lon_deg);
+      e = std::max(e, b.west_lon_deg + b.lon_size_deg);
+      for (std::uint8_t v : b.bins) max_level = std::max<int>(max_level, v);
+    }
+    store.publish_nexrad(src, blocks, Clock::now());
+    for (std::uint64_t i = 0; i < cap->bad_lines; ++i) store.count_error(src, datalink::DecodeError::kBadText);
+    std::fprintf(stderr,
+                 "svs monitor: %s: %llu lines, %llu uplinks, %llu downlinks, %llu malformed%s%s; %zu NEXRAD blocks "
+                 "(%llu received), lat %.2f..%.2f, lon %.2f..%.2f, strongest level %d (%.1f dBZ)\n",
+                 o.uat.c_str(), static_cast<unsigned long long>(cap->lines), static_cast<unsigned long long>(cap->uplinks),
+                 static_cast<unsigned long long>(cap->downlinks), static_cast<unsigned long long>(cap->bad_lines),
+                 cap->bad_lines ? ", the first " : "", cap->first_error.c_str(), cap->blocks.size(),
+                 static_cast<unsigned long long>(cap->nexrad_blocks), s, n, w, e, max_level,
+                 static_cast<double>(nexrad_level_dbz(static_cast<std::uint8_t>(max_level))));
+  }
   const auto interval = std::chrono::duration<double>(o.interval_s > 0 ? o.interval_s : 1.0);
   auto next = t0 + std::chrono::duration_cast<Clock::duration>(interval);
   const bool bounded = o.for_s > 0.0;
@@ -116,6 +148,7 @@ void add_monitor_command(CLI::App& app) {
   cmd->add_option("--udp", o->udp, "PROTO:PORT[,PROTO:PORT...], PROTO one of " + datalink::protocol_name_list(false));
   cmd->add_option("--can", o->can, "PROTO:IFACE, PROTO canaerospace or canfix (repeatable)");
   cmd->add_option("--candump", o->candump, "PROTO:FILE: decode a candump log instead of (or besides) live sources");
+  cmd->add_option("--uat", o->uat, "a dump978 or Stratux capture (.txt, .txt.gz): its FIS-B NEXRAD blocks, summarised");
   cmd->add_option("--bind", o->bind, "local address for --udp (default :: = all IPv6 and IPv4)");
   cmd->add_option("--xplane-address", o->xplane_address,
                   "HOST:PORT where X-Plane receives, for xplane-rref endpoints to subscribe at (default 127.0.0.1:49000)");

@@ -2,6 +2,8 @@
 // the free camera, the tour, the config watcher. No window needed.
 #include <gtest/gtest.h>
 
+#include "svs/core/units.h"
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -116,7 +118,7 @@ TEST(FreeCamera, KeysHeldFlyItAndTheMouseLooks) {
   // Level, due east at 140 kt for 10 s: 720 m east, same latitude and altitude.
   for (int i = 0; i < 100; ++i) st.free_camera.step(0.1);
   EXPECT_NEAR(st.free_camera.pose().lat_deg, 22.1, 1e-9);
-  EXPECT_NEAR((st.free_camera.pose().lon_deg + 159.6) * 111320.0 * std::cos(22.1 * M_PI / 180.0), 140 * 1852.0 / 3600.0 * 10.0, 1.0);
+  EXPECT_NEAR((st.free_camera.pose().lon_deg + 159.6) * svs::units::metres_per_deg_lon(22.1), 140 * 1852.0 / 3600.0 * 10.0, 1.0);
   EXPECT_NEAR(st.free_camera.pose().altitude_ft_msl, 6000.0, 1e-6);
   // Right arrow held for 1 s: 30° of turn; released, the turn stops.
   handle_input(key("Right"), cfg, st);
@@ -151,8 +153,8 @@ TEST(FreeCamera, KeysHeldFlyItAndTheMouseLooks) {
 
 TEST(Tour, FollowsItsPathAtConstantSpeedAndLoops) {
   // A 4 km square at 6000 ft, flown at 100 kt.
-  const double d = 4000.0 / 111320.0;
-  const double e = d / std::cos(22.1 * M_PI / 180.0);
+  const double d = 4000.0 / svs::units::metres_per_deg_lat(22.1);
+  const double e = 4000.0 / svs::units::metres_per_deg_lon(22.1);
   const Tour tour({{22.1, -159.6, 6000.0}, {22.1 + d, -159.6, 6000.0}, {22.1 + d, -159.6 + e, 6000.0}, {22.1, -159.6 + e, 6000.0}},
                   100.0);
   ASSERT_FALSE(tour.empty());

@@ -108,6 +108,7 @@ struct Config {
   RunConfig run;
   LayerFiles layers;
   std::string weather_file;  // [weather] file: a .svwx from `svs weather`; empty = no weather
+  std::string uat_file;      // [weather] uat_file: a dump978 / Stratux capture whose FIS-B NEXRAD is drawn
   SymbologyConfig symbology;
   display::DegradeSettings degrade;  // [degrade]: the frame-budget degrade policy (svs run, svs bench)
   std::string render_output = "svs-render.png";  // `svs render` output image

@@ -5,6 +5,7 @@
 // good, the GDL90 traffic and the datalink's weather products.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -40,6 +41,7 @@ struct FrameInputs {
   std::vector<display::TrafficTarget> traffic;
   std::shared_ptr<const datalink::WeatherGrid> weather_grid;
   std::shared_ptr<const datalink::HazardSet> hazards;
+  std::shared_ptr<const std::map<std::uint32_t, datalink::NexradBlock>> nexrad;  // FIS-B blocks (GDL90 uplinks)
 };
 
 // heading_alignment_deg: the installation's AHRS heading correction

@@ -136,6 +136,9 @@ class FrameLoop {
   display::DisplayHealth health_;
   DisplayState state_;
   sim::WeatherProducts weather_;
+  // The FIS-B NEXRAD mosaic the weather was last made from, and around where.
+  std::shared_ptr<const std::map<std::uint32_t, datalink::NexradBlock>> nexrad_mosaic_;
+  std::optional<std::array<double, 2>> nexrad_centre_;
   std::vector<display::TrafficTarget> traffic_;
   glm::dvec3 mesh_centre_;
   std::optional<glm::dvec3> failed_remesh_at_;  // where the last re-mesh found no terrain
