@@ -7,6 +7,8 @@ add_library(svs_display
   src/platform/egl_common.cpp
   src/platform/headless_platform.cpp
   src/platform/x11_platform.cpp
+  src/platform/kms_platform.cpp
+  src/platform/evdev_keys.cpp
   src/gl/gl_objects.cpp
   src/shader_source.cpp
   src/camera.cpp
@@ -26,6 +28,6 @@ add_library(svs::display ALIAS svs_display)
 target_include_directories(svs_display PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_link_libraries(svs_display
   PUBLIC svs::core svs::terrain svs::symbology svs::datalink glm::glm
-  PRIVATE svs_warnings svs::shaders PkgConfig::EGL PkgConfig::GLES PkgConfig::X11
+  PRIVATE svs_warnings svs::shaders PkgConfig::EGL PkgConfig::GLES PkgConfig::X11 PkgConfig::DRM PkgConfig::GBM
           svs_openimageio spdlog::spdlog)
 

@@ -11,6 +11,11 @@
 # over loopback UDP), with the source tree and ../shared mounted read-only.
 # bookworm's kernel lacks gpio-sim, so it is built out of tree from the
 # matching linux-source package (see ../shared/notes/kernel-in-qemu.md).
+# The guest also has a virtio-gpu display: svs run --kms draws on it through
+# Mesa's GBM software path (kms_swrast) and page-flips every frame; the host
+# grabs the screen with the qemu monitor's screendump and compares it with
+# svs render's frame of the same pose (the golden tolerance), and checks the
+# flip records of the run's timing.json (frames flipped = frames rendered).
 #
 #   bash scripts/kernel-tests.sh [BUILD_DIR]     (default build/release)
 #
@@ -22,6 +27,10 @@ BUILD=$(realpath "${1:-build/release}")
 BIN_REL=tests/datalink/test_datalink_kernel
 [[ -x "$BUILD/$BIN_REL" ]] || { echo "kernel-tests: $BUILD/$BIN_REL not built"; exit 1; }
 CACHE=${SVS_KERNEL_CACHE:-$HOME/.cache/svs-kernel}
+# The guest's virtual screen: small, since llvmpipe under TCG is slow; the
+# frame that, once captured, has surely been on screen; the frame rate.
+KMS_W=320 KMS_H=240 KMS_READY_FRAME=10 KMS_RATE=${SVS_KMS_RATE:-10}
+KMS_MODE=${KMS_W}x${KMS_H}
 start=$(date +%s.%N)
 
 KPKG=$(apt-cache depends linux-image-amd64 | awk '/Depends: linux-image-[0-9]/ {print $2; exit}')
@@ -36,7 +45,9 @@ if [[ ! -d /usr/src/linux-headers-$KVER ]]; then
 fi
 
 # Kernel image and the modules we need.
-if [[ ! -f $KDIR/vmlinuz ]]; then
+# The stamp names the module set: a cache from before the DRM modules is re-extracted.
+MODSTAMP=$KDIR/fs/.modules-can-9p-drm
+if [[ ! -f $KDIR/vmlinuz || ! -f $MODSTAMP ]]; then
   (cd "$CACHE" && ls ${KPKG}_*.deb >/dev/null 2>&1 || apt-get download "$KPKG" >/dev/null 2>&1)
   rm -rf "$KDIR/fs" && mkdir -p "$KDIR/fs"
   dpkg-deb --fsys-tarfile "$CACHE"/${KPKG}_*.deb | tar -x -C "$KDIR/fs" --wildcards \
@@ -44,8 +55,11 @@ if [[ ! -f $KDIR/vmlinuz ]]; then
     './lib/modules/*/kernel/net/can/*' './lib/modules/*/kernel/drivers/net/can/*' \
     './lib/modules/*/kernel/fs/configfs/*' './lib/modules/*/kernel/drivers/virtio/*' \
     './lib/modules/*/kernel/net/9p/*' './lib/modules/*/kernel/fs/9p/*' \
-    './lib/modules/*/kernel/fs/netfs/*' './lib/modules/*/kernel/fs/fscache/*'
+    './lib/modules/*/kernel/fs/netfs/*' './lib/modules/*/kernel/fs/fscache/*' \
+    './lib/modules/*/kernel/drivers/gpu/drm/drm.ko' './lib/modules/*/kernel/drivers/gpu/drm/drm_kms_helper.ko' \
+    './lib/modules/*/kernel/drivers/gpu/drm/drm_shmem_helper.ko' './lib/modules/*/kernel/drivers/gpu/drm/virtio/*'
   cp "$KDIR/fs/boot/vmlinuz-$KVER" "$KDIR/vmlinuz"
+  touch "$MODSTAMP"
 fi
 
 # gpio-sim, out of tree, from the matching source (irq_to_desc is not exported).
@@ -76,7 +90,10 @@ cp -a "$KDIR/fs/lib/modules/$KVER/." "$MODROOT/lib/modules/$KVER/"
 cp "$GSIM/gpio-sim.ko" "$MODROOT/lib/modules/$KVER/extra/"
 depmod -b "$MODROOT" "$KVER"
 R=$WORK/root
-mkdir -p "$R"/{dev,proc,sys,tmp,usr,build,modules,src,shared,etc}
+mkdir -p "$R"/{dev,proc,sys,tmp,usr,build,modules,src,shared,etc,out}
+# What the guest hands back (the KMS run's timing.json and log).
+OUT=$WORK/out
+mkdir -p "$OUT"
 # Library symlinks that live in /etc (liblapack, libblas via update-alternatives).
 cp -a /etc/alternatives "$R/etc/"
 [[ -f /etc/ld.so.cache ]] && cp /etc/ld.so.cache "$R/etc/"
@@ -96,7 +113,7 @@ while read -r verb path _; do
   if [[ $path == *.xz ]]; then xz -dc "$path" > "$R/modules/$name"; else cp "$path" "$R/modules/$name"; fi
   echo "$name" >> "$R/modules/order"
   n=$((n + 1))
-done < <(modprobe -a -d "$MODROOT" -S "$KVER" --show-depends configfs can can-raw can-dev vcan gpio-sim virtio_pci 9pnet_virtio 9p)
+done < <(modprobe -a -d "$MODROOT" -S "$KVER" --show-depends configfs can can-raw can-dev vcan gpio-sim virtio_pci 9pnet_virtio 9p virtio-gpu)
 
 cat > "$R/init" <<INIT
 #!/busybox sh
@@ -110,6 +127,7 @@ for m in \$(\$B cat /modules/order); do \$B insmod /modules/\$m || echo "insmod 
 \$B mount -t 9p -o trans=virtio,version=9p2000.L,msize=512000 build /build
 \$B mount -t 9p -o trans=virtio,version=9p2000.L,msize=512000,ro src /src
 \$B mount -t 9p -o trans=virtio,version=9p2000.L,msize=512000,ro shared /shared 2>/dev/null || echo "guest: no ../shared"
+\$B mount -t 9p -o trans=virtio,version=9p2000.L,msize=512000 out /out
 /usr/bin/ip link set up lo
 \$B mount -t configfs none /sys/kernel/config
 /usr/bin/ip link add dev vcan0 type vcan && /usr/bin/ip link set up vcan0
@@ -132,17 +150,94 @@ if [ -x /build/app/svs ] && [ -f /shared/data/dem/N22W160.hgt ]; then
 else
   echo "REPLAY=skipped (no svs binary or no ../shared/data)"
 fi
+if [ -c /dev/dri/card0 ] && [ -x /build/app/svs ]; then
+  # The still demo frame, full screen, flipped every frame. Once frame
+  # $KMS_READY_FRAME is captured it has been on screen: the host is told to
+  # grab the screen, answers on ttyS1, and the run ends by SIGINT (which still
+  # writes timing.json). LIBGL_ALWAYS_SOFTWARE: qemu's virtio-gpu here is 2D
+  # only, so GBM must take Mesa's kms_swrast (llvmpipe into dumb buffers).
+  export LIBGL_ALWAYS_SOFTWARE=1
+  \$B mkdir -p /tmp/kms
+  /build/app/svs run --kms --mode $KMS_MODE --config /src/tests/display/data/kms_screen.toml --frames 100000 \\
+    --rate $KMS_RATE --capture-every $KMS_READY_FRAME --out-dir /tmp/kms > /out/kms-run.log 2>&1 &
+  svs_pid=\$!
+  while [ ! -f /tmp/kms/frame_$(printf %05d $KMS_READY_FRAME).png ] && \$B kill -0 \$svs_pid 2>/dev/null; do \$B sleep 0.2; done
+  echo "KMS_SCREEN_READY"
+  \$B read -t 60 ack < /dev/ttyS1 || echo "guest: no answer from the host on ttyS1"
+  \$B kill -INT \$svs_pid 2>/dev/null
+  wait \$svs_pid
+  kms_rc=\$?
+  \$B cp /tmp/kms/timing.json /out/ 2>/dev/null
+  # 130: stopped by SIGINT, as asked.
+  echo "KMS=\$kms_rc"
+else
+  echo "KMS=skipped (no /dev/dri/card0 or no svs binary)"
+fi
 \$B poweroff -f
 INIT
 chmod +x "$R/init"
 (cd "$R" && find . | cpio -o -H newc 2>/dev/null | gzip -1 > "$WORK/initrd.gz")
 
+# The KMS run, judged on the host: svs stopped by the SIGINT it was sent (130),
+# every rendered frame flipped, and the grabbed screen equal to svs render's
+# frame of the same config and size. Prints one line; non-zero on a failure.
+check_kms() {
+  local status=$1
+  if [[ $status == skipped ]]; then
+    echo "skipped"
+    [[ "${CI:-}" == true ]] && { echo "kernel-tests: the KMS run must run on CI" >&2; return 1; }
+    return 0
+  fi
+  if [[ $status != 130 ]]; then
+    sed 's/^/  kms | /' "$OUT/kms-run.log" 2>/dev/null | tail -n 20 >&2
+    echo "FAILED (svs run --kms exit ${status:-none}, expected 130 from SIGINT)"; return 1
+  fi
+  [[ -f $OUT/timing.json ]] || { echo "FAILED (no timing.json)"; return 1; }
+  local stats
+  stats=$(python3 - "$OUT/timing.json" <<'PY'
+import json, sys
+t = json.load(open(sys.argv[1]))
+f = t.get("flips", {})
+print(t["frames"], f.get("frames_flipped", 0), "%.2f" % f.get("interval_mean_ms", 0), "%.2f" % f.get("jitter_p99_ms", 0),
+      "%.2f" % f.get("interval_max_ms", 0), "%.2f" % f.get("photon_p99_ms", 0), "%.0f" % t["rate_hz"])
+PY
+) || { echo "FAILED (timing.json unreadable)"; return 1; }
+  local frames flipped mean jitter max photon hz
+  read -r frames flipped mean jitter max photon hz <<<"$stats"
+  local summary="$frames frames at $hz Hz, $flipped flipped, interval mean $mean ms, jitter p99 $jitter ms, max $max ms, photon p99 $photon ms"
+  [[ $frames -gt $KMS_READY_FRAME && $flipped == "$frames" ]] || { echo "FAILED ($summary)"; return 1; }
+  [[ -s $SCREEN ]] || { echo "FAILED ($summary; no screendump)"; return 1; }
+  "$BUILD/app/svs" render --config tests/display/data/kms_screen.toml --size "${KMS_W}x${KMS_H}" \
+    -o "$WORK/render.png" >/dev/null || { echo "FAILED ($summary; svs render failed)"; return 1; }
+  local match
+  match=$("$BUILD/tests/display/svs_image_match" "$SCREEN" "$WORK/render.png") || { echo "FAILED ($summary; $match)"; return 1; }
+  [[ -n ${SVS_KMS_SCREEN_PNG:-} ]] && cp "$SCREEN" "${SVS_KMS_SCREEN_PNG%.png}.ppm"
+  echo "ok ($summary; screen vs svs render: ${match#svs_image_match: })"
+}
+
 LOG=$WORK/console.log
+MON=$WORK/monitor.sock
+TTY1=$WORK/ttyS1.sock
+SCREEN=$WORK/screen.ppm
 set +e
-timeout 600 qemu-system-x86_64 -m 1024 -smp 2 -nographic -no-reboot -nic none \
+# -display none -vga none: the virtio-gpu is the only (and so the first) graphic console, the one screendump grabs.
+timeout 600 qemu-system-x86_64 -m 1024 -smp 2 -display none -vga none -no-reboot -nic none \
+  -serial stdio -serial "unix:$TTY1,server=on,wait=off" -monitor "unix:$MON,server=on,wait=off" \
+  -device "virtio-gpu-pci,xres=$KMS_W,yres=$KMS_H" \
   -kernel "$KDIR/vmlinuz" -initrd "$WORK/initrd.gz" -append 'console=ttyS0 quiet panic=-1' \
   -virtfs local,path=/usr,mount_tag=hostusr,security_model=none,readonly=on \
-  -virtfs "local,path=$BUILD,mount_tag=build,security_model=none" "${SHARE_ARGS[@]}" </dev/null >"$LOG" 2>&1
+  -virtfs "local,path=$OUT,mount_tag=out,security_model=none" \
+  -virtfs "local,path=$BUILD,mount_tag=build,security_model=none" "${SHARE_ARGS[@]}" </dev/null >"$LOG" 2>&1 &
+qpid=$!
+# The screen is grabbed while svs shows its frame (it restores the console's at exit).
+while kill -0 "$qpid" 2>/dev/null; do
+  if grep -aq KMS_SCREEN_READY "$LOG"; then
+    python3 "$SRC/scripts/qemu_screendump.py" "$MON" "$SCREEN" "$TTY1" || echo "kernel-tests: screendump failed"
+    break
+  fi
+  sleep 0.2
+done
+wait "$qpid"
 qrc=$?
 set -e
 tr -d '\r' < "$LOG" | grep -av '^\s*$' | sed 's/^/  | /' | tail -n 60
@@ -153,8 +248,12 @@ if [[ -z "$rc" ]]; then
   exit 1
 fi
 replay=$(grep -ao 'REPLAY=[a-z0-9]*' "$LOG" | tail -1 | cut -d= -f2 || true)
-echo "kernel-tests: $n modules, test exit $rc, CAN replay ${replay:-not run}, ${elapsed}s in all"
+kms=$(grep -ao 'KMS=[a-z0-9]*' "$LOG" | tail -1 | cut -d= -f2 || true)
+kms_ok=0
+kms_result=$(check_kms "$kms") || kms_ok=$?
+echo "kernel-tests: $n modules, test exit $rc, CAN replay ${replay:-not run}, KMS ${kms_result}, ${elapsed}s in all"
 [[ "$rc" == 0 ]] || exit "$rc"
+[[ $kms_ok == 0 ]] || exit 1
 case "$replay" in
   0) exit 0 ;;
   skipped) [[ "${CI:-}" == true ]] && { echo "kernel-tests: the CAN replay must run on CI"; exit 1; }; exit 0 ;;

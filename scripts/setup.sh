@@ -7,8 +7,8 @@ set -euo pipefail
 PACKAGES=(
   # toolchain
   build-essential cmake ninja-build pkg-config git
-  # graphics: EGL + GLES 3.2 through Mesa (llvmpipe headless), X11 window path, GBM
-  libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libgbm-dev libx11-dev
+  # graphics: EGL + GLES 3.2 through Mesa (llvmpipe headless), X11 window path, GBM + libdrm (KMS)
+  libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libgbm-dev libdrm-dev libx11-dev
   # libraries
   libglm-dev libgeographiclib-dev libopenimageio-dev openimageio-tools
   libgeotiff-dev libtiff-dev libgpiod-dev gpiod libfreetype-dev fonts-b612

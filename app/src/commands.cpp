@@ -189,14 +189,15 @@ int command_gallery(const app::Config& cfg, const std::string& out_dir) {
   return 0;
 }
 
-int command_run(const app::Config& cfg) {
+int command_run(const app::Config& given) {
   install_stop_handlers();  // first: a signal during start-up still ends the run with its summary
+  app::Config cfg = given;  // KMS: the mode's size becomes the view's
   auto scene = load_scene(cfg);
   if (!scene) return fail(scene.error());
+  auto session = open_display_session(cfg);
+  if (!session) return fail(session.error());
   auto font = load_symbology_font(cfg);
   if (!font) return fail(font.error());
-  auto session = open_session(cfg, cfg.run.window);
-  if (!session) return fail(session.error());
   auto& renderer = *session->renderer;
   if (Status s = attach_terrain(renderer, *scene, cfg); !s) return fail(s.error());
   if (Status s = attach_layers(renderer, cfg); !s) return fail(s.error());
@@ -206,7 +207,7 @@ int command_run(const app::Config& cfg) {
   std::printf("svs run: %s, mesh %zu triangles (stride %d) built in %.1f ms, %lld frames at %.0f Hz, %s\n",
               scene->dem.source.c_str(), scene->mesh.triangle_count(), scene->mesh.stride,
               scene->mesh_build_ms, static_cast<long long>(cfg.run.frames), cfg.run.rate_hz,
-              cfg.run.window ? "X11 window" : "headless");
+              display::to_string(session->platform->kind()));
 
   std::error_code ec;
   std::filesystem::create_directories(cfg.run.output_dir, ec);
@@ -348,6 +349,7 @@ int command_run(const app::Config& cfg) {
     loop.record_deadline(record.deadline_met, &record);
     if (Status s = loop.read_coverage(record.index); !s) return fail(s.error());
     if (Status s = renderer.present(); !s) return fail(s.error());
+    if (const auto flip = session->platform->last_flip_time()) clock.record_flip(*flip);
     if (discretes) {
       // Heartbeat per presented frame; the fault line follows a degraded frame.
       if (!discretes->frame_presented()) ++discrete_errors;

@@ -2,7 +2,7 @@
 //
 //   svs                     built-in demo: scripted flight over procedural terrain
 //   svs render [options]    one frame to a PNG
-//   svs run [options]       fixed-rate loop (headless or --window)
+//   svs run [options]       fixed-rate loop (headless, --window or --kms)
 //   svs gallery [options]   one PNG per rendering method (docs/rendering.md)
 //   svs config [options]    print the effective configuration as TOML
 //   svs bench [SCENARIO...] real-time frame-budget benchmark (docs/bench.md)
@@ -35,6 +35,7 @@ struct CommonOptions {
   std::string size;
   std::map<std::string, std::string> values;  // flag -> text, only those given
   bool window = false;
+  bool kms = false;
   bool hold = false;
   bool verbose = false;
 };
@@ -70,6 +71,7 @@ bool build_config(const CommonOptions& o, svs::app::Config& cfg, CLI::App* cmd) 
     return false;
   }
   if (o.window) cfg.run.window = true;
+  if (o.kms) cfg.display.platform = svs::app::DisplayPlatform::kKms;
   if (o.hold) cfg.run.scripted_flight = false;
   spdlog::set_level(o.verbose ? spdlog::level::debug : spdlog::level::warn);
   // Terrain given but no camera position: look at the terrain, not at the default pose's Alps.
@@ -97,9 +99,12 @@ int main(int argc, char** argv) {
   std::string output;
   render->add_option("-o,--output", output, "output image (.png)");
 
-  CLI::App* run = app.add_subcommand("run", "fixed-rate frame loop (headless unless --window)");
+  CLI::App* run = app.add_subcommand("run", "fixed-rate frame loop (headless unless --window or --kms)");
   add_common(run, run_opts);
   run->add_flag("--window", run_opts.window, "draw into an X11 window (DISPLAY)");
+  run->add_flag("--kms", run_opts.kms,
+                "full screen on a DRM/KMS display, no X server ([display] platform = \"kms\"; --connector, --mode; "
+                "README \"Running on a board\")");
   run->add_flag("--hold", run_opts.hold, "hold the camera pose instead of flying the scripted path");
 
   CLI::App* gallery = app.add_subcommand("gallery", "render every rendering method's gallery image into a folder");

@@ -19,15 +19,40 @@ Status check_image_size(const app::Config& cfg) {
   return {};
 }
 
+namespace {
+
+Result<Session> with_renderer(Result<std::unique_ptr<display::Platform>> platform, const app::Config& cfg) {
+  if (!platform) return platform.error();
+  spdlog::info("{}: {}", display::to_string((*platform)->kind()), (*platform)->gl_description());
+  auto renderer = display::Renderer::create(**platform, static_cast<int>(cfg.view.width_px),
+                                            static_cast<int>(cfg.view.height_px));
+  if (!renderer) return renderer.error();
+  return Session{std::move(*platform), std::move(*renderer)};
+}
+
+}  // namespace
+
 Result<Session> open_session(const app::Config& cfg, bool window) {
   if (Status s = check_image_size(cfg); !s) return s.error();
   const int w = static_cast<int>(cfg.view.width_px), h = static_cast<int>(cfg.view.height_px);
-  auto platform = window ? display::create_x11_window_platform(w, h, "SVS") : display::create_headless_platform();
+  return with_renderer(window ? display::create_x11_window_platform(w, h, "SVS") : display::create_headless_platform(),
+                       cfg);
+}
+
+Result<Session> open_display_session(app::Config& cfg) {
+  const bool kms = cfg.display.platform == DisplayPlatform::kKms;
+  if (!kms) return open_session(cfg, cfg.run.window || cfg.display.platform == DisplayPlatform::kX11);
+  if (cfg.run.window) {
+    return make_error(ErrorCode::kConfig, "--window (run.window) and --kms (display.platform = \"kms\") exclude each other");
+  }
+  auto platform = display::create_kms_platform({cfg.display.connector, cfg.display.mode});
   if (!platform) return platform.error();
-  spdlog::info("{}: {}", display::to_string((*platform)->kind()), (*platform)->gl_description());
-  auto renderer = display::Renderer::create(**platform, w, h);
-  if (!renderer) return renderer.error();
-  return Session{std::move(*platform), std::move(*renderer)};
+  // Full screen at the panel's resolution: the renderer draws what the mode shows, 1:1.
+  const auto [w, h] = *(*platform)->screen_size_px();
+  cfg.view.width_px = w;
+  cfg.view.height_px = h;
+  if (Status s = check_image_size(cfg); !s) return s.error();
+  return with_renderer(std::move(platform), cfg);
 }
 
 Result<symbology::Font> load_symbology_font(const app::Config& cfg) {

@@ -52,6 +52,11 @@ const FrameRecord& FrameClock::end_frame() {
   return records_.back();
 }
 
+void FrameClock::record_flip(TimePoint flip) {
+  assert(!records_.empty());
+  records_.back().flip_s = seconds_between(t0_, flip);
+}
+
 FrameSummary FrameClock::summary() const { return summarize(records_, rate_hz_, skipped_slots_); }
 
 double percentile(std::vector<double> values, double p) {
@@ -63,6 +68,39 @@ double percentile(std::vector<double> values, double p) {
   const double t = rank - static_cast<double>(lo);
   return values[lo] * (1.0 - t) + values[hi] * t;
 }
+
+namespace {
+
+void summarize_flips(const std::vector<FrameRecord>& records, FrameSummary& s) {
+  const double period_ms = 1000.0 / s.rate_hz;
+  std::vector<double> intervals, jitter, photon;
+  double previous_flip_s = -1.0;
+  for (const auto& r : records) {
+    if (r.flip_s < 0.0) continue;
+    ++s.flips;
+    photon.push_back((r.flip_s - r.start_s) * 1000.0);
+    if (previous_flip_s >= 0.0) {
+      intervals.push_back((r.flip_s - previous_flip_s) * 1000.0);
+      jitter.push_back(std::abs(intervals.back() - period_ms));
+    }
+    previous_flip_s = r.flip_s;
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+  };
+  s.photon_mean_ms = mean(photon);
+  s.photon_p99_ms = percentile(photon, 99.0);
+  if (intervals.empty()) return;
+  s.flip_interval_mean_ms = mean(intervals);
+  s.flip_interval_p99_ms = percentile(intervals, 99.0);
+  s.flip_interval_max_ms = *std::max_element(intervals.begin(), intervals.end());
+  s.flip_jitter_p99_ms = percentile(jitter, 99.0);
+  s.flip_jitter_max_ms = *std::max_element(jitter.begin(), jitter.end());
+}
+
+}  // namespace
 
 FrameSummary summarize(const std::vector<FrameRecord>& records, double rate_hz,
                        std::uint64_t skipped_slots) {
@@ -87,6 +125,7 @@ FrameSummary summarize(const std::vector<FrameRecord>& records, double rate_hz,
     s.mean_ms = sum / static_cast<double>(records.size());
     s.wall_s = records.back().render_end_s;
   }
+  summarize_flips(records, s);
   return s;
 }
 
@@ -103,7 +142,12 @@ std::string format_summary(const FrameSummary& s) {
                 static_cast<unsigned long long>(s.frames), s.p50_ms, s.p99_ms, s.max_ms, s.mean_ms,
                 static_cast<unsigned long long>(s.missed), static_cast<unsigned long long>(s.slots), skipped,
                 s.rate_hz, 1000.0 / s.rate_hz, s.wall_s);
-  return line;
+  if (s.flips == 0) return line;
+  char flips[200];
+  std::snprintf(flips, sizeof flips, " | flipped %llu, interval mean %.2f ms, jitter p99 %.2f ms, photon p99 %.2f ms",
+                static_cast<unsigned long long>(s.flips), s.flip_interval_mean_ms, s.flip_jitter_p99_ms,
+                s.photon_p99_ms);
+  return line + std::string(flips);
 }
 
 std::string json_string(const std::string& text) {
@@ -142,15 +186,25 @@ Status write_timing_json(const std::string& path, const FrameSummary& s,
                 s.p50_ms, s.p99_ms, s.max_ms,
                 s.mean_ms, s.wall_s);
   out << buf;
+  if (s.flips > 0) {
+    std::snprintf(buf, sizeof buf,
+                  "  \"flips\": {\"frames_flipped\": %llu, \"interval_mean_ms\": %.4f, \"interval_p99_ms\": %.4f, "
+                  "\"interval_max_ms\": %.4f, \"jitter_p99_ms\": %.4f, \"jitter_max_ms\": %.4f, "
+                  "\"photon_mean_ms\": %.4f, \"photon_p99_ms\": %.4f},\n",
+                  static_cast<unsigned long long>(s.flips), s.flip_interval_mean_ms, s.flip_interval_p99_ms,
+                  s.flip_interval_max_ms, s.flip_jitter_p99_ms, s.flip_jitter_max_ms, s.photon_mean_ms, s.photon_p99_ms);
+    out << buf;
+  }
   out << "  \"context\": " << (context_json.empty() ? "{}" : context_json) << ",\n";
   out << "  \"records\": [\n";
   for (std::size_t i = 0; i < records.size(); ++i) {
     const auto& r = records[i];
     std::snprintf(buf, sizeof buf,
                   "    {\"index\": %llu, \"start_s\": %.6f, \"render_end_s\": %.6f, \"frame_ms\": %.4f, "
-                  "\"deadline_met\": %s, \"skipped_before\": %llu}%s\n",
+                  "\"deadline_met\": %s, \"skipped_before\": %llu%s}%s\n",
                   static_cast<unsigned long long>(r.index), r.start_s, r.render_end_s, r.frame_ms,
                   r.deadline_met ? "true" : "false", static_cast<unsigned long long>(r.skipped_before),
+                  r.flip_s >= 0.0 ? (", \"flip_s\": " + std::to_string(r.flip_s)).c_str() : "",
                   i + 1 < records.size() ? "," : "");
     out << buf;
   }

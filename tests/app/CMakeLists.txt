@@ -1,5 +1,5 @@
 # The program's own logic: the configuration file and the interactive controls (no GL).
-svs_add_test(test_app SOURCES test_config.cpp test_interactive.cpp test_soak.cpp
+svs_add_test(test_app SOURCES test_config.cpp test_interactive.cpp test_soak.cpp test_evdev_keys.cpp
   LIBS svs::app svs::display LABELS app)
 
 # The frame step through real GL (headless EGL) on a real DEM.

@@ -63,6 +63,18 @@ add_test(NAME Svs.RunsInAnX11Window COMMAND sh -c
   $<TARGET_FILE:svs> ${svs_cli_dir}/window)
 set_tests_properties(Svs.RunsInAnX11Window PROPERTIES LABELS cli SKIP_RETURN_CODE 77 RESOURCE_LOCK x11_display
   PASS_REGULAR_EXPRESSION "X11 window.*frames 10 \\| p50")
+# KMS errors that need no display (the qemu guest of scripts/kernel-tests.sh runs the real one).
+add_test(NAME Svs.KmsRejectsBadMode COMMAND svs run --kms --mode 640x --frames 1 --out-dir ${svs_cli_dir}/kms)
+set_tests_properties(Svs.KmsRejectsBadMode PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "svs: error: --mode: expected WIDTHxHEIGHT or WIDTHxHEIGHT@HZ, got '640x'")
+add_test(NAME Svs.KmsNamesMissingDrmDevice COMMAND sh -c
+  "if ls /dev/dri/card* >/dev/null 2>&1; then exit 77; fi; exec \"$0\" run --kms --frames 1 --out-dir \"$1\""
+  $<TARGET_FILE:svs> ${svs_cli_dir}/kms)
+set_tests_properties(Svs.KmsNamesMissingDrmDevice PROPERTIES LABELS cli SKIP_RETURN_CODE 77
+  PASS_REGULAR_EXPRESSION "svs: error: no DRM device: no /dev/dri/card\\*")
+add_test(NAME Svs.KmsExcludesWindow COMMAND svs run --kms --window --frames 1 --out-dir ${svs_cli_dir}/kms)
+set_tests_properties(Svs.KmsExcludesWindow PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "exclude each other")
 # docs/config.md's key table is what the program says it accepts.
 add_test(NAME Svs.ConfigReferenceMatchesDocs
   COMMAND ${CMAKE_COMMAND} -DSVS=$<TARGET_FILE:svs> -DDOC=${CMAKE_SOURCE_DIR}/docs/config.md
@@ -70,3 +82,8 @@ add_test(NAME Svs.ConfigReferenceMatchesDocs
 set_tests_properties(Svs.ConfigReferenceMatchesDocs PROPERTIES LABELS cli)
 
 svs_script_tests_use_cache()
+
+# The golden tolerance as a program: scripts/kernel-tests.sh compares the KMS
+# screen grabbed from the qemu guest with svs render's frame.
+add_executable(svs_image_match image_match.cpp)
+target_link_libraries(svs_image_match PRIVATE svs_warnings svs::display svs_openimageio)

@@ -105,3 +105,27 @@ TEST(FrameClock, WritesTimingJsonWithSummaryAndRecords) {
 TEST(FrameClock, JsonStringEscapesQuotesBackslashesAndControls) {
   EXPECT_EQ(json_string("a\"b\\c\nd\x01"), "\"a\\\"b\\\\c\\nd\\u0001\"");
 }
+
+TEST(FrameClock, FlipStatisticsMeasureIntervalsAgainstThePeriod) {
+  // 30 Hz frames flipped 20 ms after their start, the third one a vblank (16.7 ms) late.
+  std::vector<FrameRecord> records(4);
+  for (int i = 0; i < 4; ++i) {
+    records[i].start_s = i / 30.0;
+    records[i].flip_s = records[i].start_s + 0.020 + (i == 2 ? 1.0 / 60.0 : 0.0);
+  }
+  const FrameSummary s = summarize(records, 30.0, 0);
+  EXPECT_EQ(s.flips, 4u);
+  // Intervals 33.3, 50.0, 16.7 ms: mean one period, jitter up to a vblank.
+  EXPECT_NEAR(s.flip_interval_mean_ms, 1000.0 / 30.0, 1e-6);
+  EXPECT_NEAR(s.flip_interval_max_ms, 50.0, 1e-6);
+  EXPECT_NEAR(s.flip_jitter_max_ms, 1000.0 / 60.0, 1e-6);
+  EXPECT_NEAR(s.photon_mean_ms, 20.0 + 1000.0 / 60.0 / 4.0, 1e-6);
+  EXPECT_NE(format_summary(s).find("flipped 4, interval mean 33.33 ms"), std::string::npos) << format_summary(s);
+}
+
+TEST(FrameClock, FramesWithoutFlipTimesReportNoFlips) {
+  std::vector<FrameRecord> records(3);
+  const FrameSummary s = summarize(records, 30.0, 0);
+  EXPECT_EQ(s.flips, 0u);
+  EXPECT_EQ(format_summary(s).find("flipped"), std::string::npos);
+}

@@ -17,6 +17,7 @@ const char* to_string(PlatformKind kind) {
     case PlatformKind::kSurfaceless: return "EGL surfaceless (Mesa)";
     case PlatformKind::kDevice: return "EGL device";
     case PlatformKind::kX11Window: return "EGL X11 window";
+    case PlatformKind::kKms: return "EGL GBM on DRM/KMS";
   }
   return "unknown";
 }
@@ -84,7 +85,7 @@ void keep_drivers_loaded_for_sanitizers() {
 #endif
 }
 
-Result<ContextSetup> create_gles32_context(EGLDisplay display, bool want_window) {
+Result<ContextSetup> create_gles32_context(EGLDisplay display, bool want_window, EGLint native_visual_id) {
   if (eglBindAPI(EGL_OPENGL_ES_API) != EGL_TRUE) return failure("no OpenGL ES API in EGL");
   const EGLint surface_type = want_window ? EGL_WINDOW_BIT : 0;
   const EGLint config_attribs[] = {
@@ -92,7 +93,22 @@ Result<ContextSetup> create_gles32_context(EGLDisplay display, bool want_window)
       EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
   ContextSetup setup;
   EGLint count = 0;
-  if (eglChooseConfig(display, config_attribs, &setup.config, 1, &count) != EGL_TRUE || count < 1) {
+  if (native_visual_id != 0) {
+    EGLConfig configs[64];
+    if (eglChooseConfig(display, config_attribs, configs, 64, &count) != EGL_TRUE) count = 0;
+    for (EGLint i = 0; i < count && setup.config == nullptr; ++i) {
+      EGLint id = 0;
+      if (eglGetConfigAttrib(display, configs[i], EGL_NATIVE_VISUAL_ID, &id) == EGL_TRUE && id == native_visual_id) {
+        setup.config = configs[i];
+      }
+    }
+    if (setup.config == nullptr) {
+      char visual[16];
+      std::snprintf(visual, sizeof visual, "0x%08x", static_cast<unsigned>(native_visual_id));
+      return make_error(ErrorCode::kPlatform,
+                        std::string("no GLES 3.2 context: no EGL config with OpenGL ES 3 rendering of visual ") + visual);
+    }
+  } else if (eglChooseConfig(display, config_attribs, &setup.config, 1, &count) != EGL_TRUE || count < 1) {
     // Surfaceless displays may expose no configs at all; EGL_KHR_no_config_context covers that.
     const char* ext = eglQueryString(display, EGL_EXTENSIONS);
     if (want_window || !has_extension(ext, "EGL_KHR_no_config_context")) {

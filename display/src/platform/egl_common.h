@@ -23,7 +23,9 @@ struct ContextSetup {
 
 // Binds GLES, chooses a config (window-capable when want_window) and creates a
 // GLES 3.2 context. Errors say "no GLES 3.2 context: ..." in one line.
-Result<ContextSetup> create_gles32_context(EGLDisplay display, bool want_window);
+// native_visual_id != 0: only a config of that visual (GBM: the surface's
+// fourcc format), since a GBM window surface must match its config exactly.
+Result<ContextSetup> create_gles32_context(EGLDisplay display, bool want_window, EGLint native_visual_id = 0);
 
 // Fails when the current context reports less than OpenGL ES 3.2.
 Status check_gles32_current();

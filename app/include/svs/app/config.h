@@ -61,6 +61,15 @@ struct RunConfig {
   bool watch_config = true;      // reload the --config file when it changes
 };
 
+// [display]: where frames go. kms: full screen on a DRM/KMS connector (the
+// mode's size replaces [view] width/height); x11 is what [run] window = true asks.
+enum class DisplayPlatform { kHeadless, kX11, kKms };
+struct DisplayConfig {
+  DisplayPlatform platform = DisplayPlatform::kHeadless;
+  std::string connector = "auto";  // KMS connector name ("HDMI-A-1", "Virtual-1") or auto: the first connected
+  std::string mode;                // KMS mode "WxH" or "WxH@HZ"; "" = the connector's preferred mode
+};
+
 struct SymbologyConfig {
   symbology::Declutter declutter = symbology::Declutter::kFull;
 };
@@ -105,6 +114,7 @@ struct Config {
   display::RenderSettings render;  // [sun] [shading] [colouring] [edges] [grid] [fog] [aerial] [dof] [volumetric] [passes]
   display::AircraftPose camera{46.42, 7.87, 12000.0, 60.0, -4.0, 0.0};  // above the demo terrain's 3200 m peaks
   RunConfig run;
+  DisplayConfig display;
   LayerFiles layers;
   std::string weather_file;  // [weather] file: a .svwx from `svs weather`; empty = no weather
   SymbologyConfig symbology;

@@ -26,6 +26,10 @@ Status check_image_size(const app::Config& cfg);
 // Refuses an image over the size limit before any GL is opened.
 Result<Session> open_session(const app::Config& cfg, bool window);
 
+// svs run's session: [display] platform (or run.window) picks headless, an X11
+// window or KMS; KMS sets cfg.view to its mode's size (the screen is the view).
+Result<Session> open_display_session(app::Config& cfg);
+
 // The symbology's font, rasterised for the display size (18 px at 1024x768).
 Result<symbology::Font> load_symbology_font(const app::Config& cfg);
 

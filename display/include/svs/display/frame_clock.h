@@ -24,6 +24,7 @@ struct FrameRecord {
   double frame_ms = 0.0;      // render_end - start
   bool deadline_met = true;
   std::uint64_t skipped_before = 0;  // slots skipped (after an overrun) between the previous frame and this one
+  double flip_s = -1.0;  // when it reached the screen (the KMS page-flip event's vblank); -1: not known
 };
 
 struct FrameSummary {
@@ -35,6 +36,12 @@ struct FrameSummary {
   std::uint64_t slots = 0;          // frames + skipped slots: the periods the run covered
   double p50_ms = 0.0, p99_ms = 0.0, max_ms = 0.0, mean_ms = 0.0;
   double wall_s = 0.0;
+  // Presentation, from frames with a flip time (KMS): intervals between
+  // successive flips, jitter = |interval - frame period|, photon = start -> flip.
+  std::uint64_t flips = 0;
+  double flip_interval_mean_ms = 0.0, flip_interval_p99_ms = 0.0, flip_interval_max_ms = 0.0;
+  double flip_jitter_p99_ms = 0.0, flip_jitter_max_ms = 0.0;
+  double photon_mean_ms = 0.0, photon_p99_ms = 0.0;
 };
 
 class FrameClock {
@@ -49,6 +56,8 @@ class FrameClock {
   TimePoint begin_frame();
   // Marks the current frame's render end (call after glFinish).
   const FrameRecord& end_frame();
+  // The last ended frame reached the screen at flip (the platform's flip event).
+  void record_flip(TimePoint flip);
 
   const std::vector<FrameRecord>& records() const { return records_; }
   FrameSummary summary() const;
@@ -74,6 +83,7 @@ FrameSummary summarize(const std::vector<FrameRecord>& records, double rate_hz,
 
 // "frames 300 | p50 12.3 ms | p99 20.1 ms | max 25.0 ms | missed 0 of 300 @ 30 Hz"; with
 // skipped slots "missed 5 of 302 (3 late, 2 skipped)": of the slots, not the frames.
+// With flips: "| flipped 300, interval mean 33.33 ms, jitter p99 0.12 ms, photon p99 20.5 ms".
 std::string format_summary(const FrameSummary& summary);
 
 // A JSON string literal (quotes included) for text such as file paths.

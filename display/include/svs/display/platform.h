@@ -9,9 +9,12 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "svs/core/clock.h"
 #include "svs/core/result.h"
 #include "svs/display/input_event.h"
 
@@ -21,6 +24,7 @@ enum class PlatformKind {
   kSurfaceless,  // EGL_PLATFORM_SURFACELESS_MESA
   kDevice,       // EGL_EXT_platform_device (first device)
   kX11Window,    // EGL_PLATFORM_X11_KHR, a real window
+  kKms,          // EGL_PLATFORM_GBM_KHR on a DRM/KMS connector, page-flipped
 };
 
 const char* to_string(PlatformKind kind);
@@ -42,6 +46,12 @@ class Platform {
   virtual std::vector<InputEvent> take_input() { return {}; }
   // X11 window id for tests that read the screen back; 0 when headless.
   virtual std::uint64_t native_window() const { return 0; }
+  // When the last present() reached the screen (the KMS page-flip event's
+  // vblank time, on Clock's timeline); none where the platform cannot tell.
+  virtual std::optional<TimePoint> last_flip_time() const { return std::nullopt; }
+  // The surface size a full-screen platform imposes (the KMS mode); none for
+  // headless and windows, which take the configured view size.
+  virtual std::optional<std::pair<int, int>> screen_size_px() const { return std::nullopt; }
 
   // GL_VENDOR / GL_RENDERER / GL_VERSION, one line.
   std::string gl_description() const;
@@ -57,5 +67,19 @@ Result<std::unique_ptr<Platform>> create_headless_platform();
 // A real X11 window of the given size (DISPLAY must point at a server, e.g. Xvfb).
 Result<std::unique_ptr<Platform>> create_x11_window_platform(int width_px, int height_px,
                                                              const std::string& title);
+
+// Full screen on a DRM/KMS connector through GBM (no X server or compositor).
+struct KmsOptions {
+  std::string connector = "auto";  // "auto": the first connected one; else its name, e.g. "HDMI-A-1", "Virtual-1"
+  std::string mode;                // "": the connector's preferred mode; "WxH" or "WxH@HZ"
+};
+// Errors name the usual causes in one line: no DRM device, permission denied
+// (the video group), no connected connector, mode not offered (with the
+// offered list), DRM master held by another process.
+Result<std::unique_ptr<Platform>> create_kms_platform(const KmsOptions& options);
+
+// The X keysym name (InputEvent::key) of a Linux evdev key code (KEY_*), so
+// evdev keys drive the same bindings as X11's; nullptr for keys without one.
+const char* evdev_key_name(unsigned code);
 
 }  // namespace svs::display
