@@ -154,9 +154,9 @@ if [ -c /dev/dri/card0 ] && [ -x /build/app/svs ]; then
   # The still demo frame, full screen, flipped every frame. Once frame
   # $KMS_READY_FRAME is captured it has been on screen: the host is told to
   # grab the screen, answers on ttyS1, and the run ends by SIGINT (which still
-  # writes timing.json). LIBGL_ALWAYS_SOFTWARE: qemu's virtio-gpu here is 2D
-  # only, so GBM must take Mesa's kms_swrast (llvmpipe into dumb buffers).
-  export LIBGL_ALWAYS_SOFTWARE=1
+  # writes timing.json). qemu's virtio-gpu here is 2D only (no virgl), so GBM
+  # and EGL must both take Mesa's kms_swrast (llvmpipe into dumb buffers).
+  export GBM_ALWAYS_SOFTWARE=1 LIBGL_ALWAYS_SOFTWARE=1
   \$B mkdir -p /tmp/kms
   /build/app/svs run --kms --mode $KMS_MODE --config /src/tests/display/data/kms_screen.toml --frames 100000 \\
     --rate $KMS_RATE --capture-every $KMS_READY_FRAME --out-dir /tmp/kms > /out/kms-run.log 2>&1 &
