@@ -29,7 +29,7 @@ BIN_REL=tests/datalink/test_datalink_kernel
 CACHE=${SVS_KERNEL_CACHE:-$HOME/.cache/svs-kernel}
 # The guest's virtual screen: small, since llvmpipe under TCG is slow; the
 # frame that, once captured, has surely been on screen; the frame rate.
-KMS_W=320 KMS_H=240 KMS_READY_FRAME=10 KMS_RATE=${SVS_KMS_RATE:-10}
+KMS_W=320 KMS_H=240 KMS_READY_FRAME=10 KMS_RATE=${SVS_KMS_RATE:-1}
 KMS_MODE=${KMS_W}x${KMS_H}
 start=$(date +%s.%N)
 
@@ -158,17 +158,20 @@ if [ -c /dev/dri/card0 ] && [ -x /build/app/svs ]; then
   # and EGL must both take Mesa's kms_swrast (llvmpipe into dumb buffers).
   export GBM_ALWAYS_SOFTWARE=1 LIBGL_ALWAYS_SOFTWARE=1
   \$B mkdir -p /tmp/kms
+  echo "guest: KMS run starts at \$(\$B cut -d' ' -f1 /proc/uptime) s"
   /build/app/svs run --kms --mode $KMS_MODE --config /src/tests/display/data/kms_screen.toml --frames 100000 \\
     --rate $KMS_RATE --capture-every $KMS_READY_FRAME --out-dir /tmp/kms > /out/kms-run.log 2>&1 &
   svs_pid=\$!
   while [ ! -f /tmp/kms/frame_$(printf %05d $KMS_READY_FRAME).png ] && \$B kill -0 \$svs_pid 2>/dev/null; do \$B sleep 0.2; done
   echo "KMS_SCREEN_READY"
-  \$B read -t 60 ack < /dev/ttyS1 || echo "guest: no answer from the host on ttyS1"
+  read -t 60 ack < /dev/ttyS1 || echo "guest: no answer from the host on ttyS1"
   \$B kill -INT \$svs_pid 2>/dev/null
   wait \$svs_pid
   kms_rc=\$?
+  \$B grep -a "svs run: frames\|svs: KMS" /out/kms-run.log
   \$B cp /tmp/kms/timing.json /out/ 2>/dev/null
   # 130: stopped by SIGINT, as asked.
+  echo "guest: KMS run ends at \$(\$B cut -d' ' -f1 /proc/uptime) s"
   echo "KMS=\$kms_rc"
 else
   echo "KMS=skipped (no /dev/dri/card0 or no svs binary)"
@@ -199,19 +202,21 @@ import json, sys
 t = json.load(open(sys.argv[1]))
 f = t.get("flips", {})
 print(t["frames"], f.get("frames_flipped", 0), "%.2f" % f.get("interval_mean_ms", 0), "%.2f" % f.get("jitter_p99_ms", 0),
-      "%.2f" % f.get("interval_max_ms", 0), "%.2f" % f.get("photon_p99_ms", 0), "%.0f" % t["rate_hz"])
+      "%.2f" % f.get("interval_max_ms", 0), "%.2f" % f.get("photon_p99_ms", 0), "%.0f" % t["rate_hz"],
+      "%.2f" % f.get("flip_wait_mean_ms", 0), "%.2f" % f.get("flip_wait_p99_ms", 0), t["missed"], t["slots"])
 PY
 ) || { echo "FAILED (timing.json unreadable)"; return 1; }
-  local frames flipped mean jitter max photon hz
-  read -r frames flipped mean jitter max photon hz <<<"$stats"
-  local summary="$frames frames at $hz Hz, $flipped flipped, interval mean $mean ms, jitter p99 $jitter ms, max $max ms, photon p99 $photon ms"
+  local frames flipped mean jitter max photon hz wait wait99 missed slots
+  read -r frames flipped mean jitter max photon hz wait wait99 missed slots <<<"$stats"
+  local summary="$frames frames at $hz Hz ($missed of $slots slots missed), $flipped flipped, flip interval mean $mean ms, jitter p99 $jitter ms, max $max ms, photon p99 $photon ms, flip wait mean $wait ms, p99 $wait99 ms"
   [[ $frames -gt $KMS_READY_FRAME && $flipped == "$frames" ]] || { echo "FAILED ($summary)"; return 1; }
   [[ -s $SCREEN ]] || { echo "FAILED ($summary; no screendump)"; return 1; }
   "$BUILD/app/svs" render --config tests/display/data/kms_screen.toml --size "${KMS_W}x${KMS_H}" \
     -o "$WORK/render.png" >/dev/null || { echo "FAILED ($summary; svs render failed)"; return 1; }
   local match
   match=$("$BUILD/tests/display/svs_image_match" "$SCREEN" "$WORK/render.png") || { echo "FAILED ($summary; $match)"; return 1; }
-  [[ -n ${SVS_KMS_SCREEN_PNG:-} ]] && cp "$SCREEN" "${SVS_KMS_SCREEN_PNG%.png}.ppm"
+  # SVS_KMS_SCREEN_PNG=FILE keeps the grabbed screen (docs/images/kms_screen.png is one).
+  if [[ -n ${SVS_KMS_SCREEN_PNG:-} ]]; then oiiotool "$SCREEN" -o "$SVS_KMS_SCREEN_PNG" >&2 || return 1; fi
   echo "ok ($summary; screen vs svs render: ${match#svs_image_match: })"
 }
 

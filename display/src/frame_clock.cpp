@@ -73,12 +73,13 @@ namespace {
 
 void summarize_flips(const std::vector<FrameRecord>& records, FrameSummary& s) {
   const double period_ms = 1000.0 / s.rate_hz;
-  std::vector<double> intervals, jitter, photon;
+  std::vector<double> intervals, jitter, photon, wait;
   double previous_flip_s = -1.0;
   for (const auto& r : records) {
     if (r.flip_s < 0.0) continue;
     ++s.flips;
     photon.push_back((r.flip_s - r.start_s) * 1000.0);
+    wait.push_back((r.flip_s - r.render_end_s) * 1000.0);
     if (previous_flip_s >= 0.0) {
       intervals.push_back((r.flip_s - previous_flip_s) * 1000.0);
       jitter.push_back(std::abs(intervals.back() - period_ms));
@@ -92,6 +93,8 @@ void summarize_flips(const std::vector<FrameRecord>& records, FrameSummary& s) {
   };
   s.photon_mean_ms = mean(photon);
   s.photon_p99_ms = percentile(photon, 99.0);
+  s.flip_wait_mean_ms = mean(wait);
+  s.flip_wait_p99_ms = percentile(wait, 99.0);
   if (intervals.empty()) return;
   s.flip_interval_mean_ms = mean(intervals);
   s.flip_interval_p99_ms = percentile(intervals, 99.0);
@@ -190,9 +193,11 @@ Status write_timing_json(const std::string& path, const FrameSummary& s,
     std::snprintf(buf, sizeof buf,
                   "  \"flips\": {\"frames_flipped\": %llu, \"interval_mean_ms\": %.4f, \"interval_p99_ms\": %.4f, "
                   "\"interval_max_ms\": %.4f, \"jitter_p99_ms\": %.4f, \"jitter_max_ms\": %.4f, "
-                  "\"photon_mean_ms\": %.4f, \"photon_p99_ms\": %.4f},\n",
+                  "\"photon_mean_ms\": %.4f, \"photon_p99_ms\": %.4f, \"flip_wait_mean_ms\": %.4f, "
+                  "\"flip_wait_p99_ms\": %.4f},\n",
                   static_cast<unsigned long long>(s.flips), s.flip_interval_mean_ms, s.flip_interval_p99_ms,
-                  s.flip_interval_max_ms, s.flip_jitter_p99_ms, s.flip_jitter_max_ms, s.photon_mean_ms, s.photon_p99_ms);
+                  s.flip_interval_max_ms, s.flip_jitter_p99_ms, s.flip_jitter_max_ms, s.photon_mean_ms, s.photon_p99_ms,
+                  s.flip_wait_mean_ms, s.flip_wait_p99_ms);
     out << buf;
   }
   out << "  \"context\": " << (context_json.empty() ? "{}" : context_json) << ",\n";

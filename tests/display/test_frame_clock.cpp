@@ -111,6 +111,7 @@ TEST(FrameClock, FlipStatisticsMeasureIntervalsAgainstThePeriod) {
   std::vector<FrameRecord> records(4);
   for (int i = 0; i < 4; ++i) {
     records[i].start_s = i / 30.0;
+    records[i].render_end_s = records[i].start_s + 0.015;
     records[i].flip_s = records[i].start_s + 0.020 + (i == 2 ? 1.0 / 60.0 : 0.0);
   }
   const FrameSummary s = summarize(records, 30.0, 0);
@@ -120,6 +121,7 @@ TEST(FrameClock, FlipStatisticsMeasureIntervalsAgainstThePeriod) {
   EXPECT_NEAR(s.flip_interval_max_ms, 50.0, 1e-6);
   EXPECT_NEAR(s.flip_jitter_max_ms, 1000.0 / 60.0, 1e-6);
   EXPECT_NEAR(s.photon_mean_ms, 20.0 + 1000.0 / 60.0 / 4.0, 1e-6);
+  EXPECT_NEAR(s.flip_wait_mean_ms, 5.0 + 1000.0 / 60.0 / 4.0, 1e-6);
   EXPECT_NE(format_summary(s).find("flipped 4, interval mean 33.33 ms"), std::string::npos) << format_summary(s);
 }
 

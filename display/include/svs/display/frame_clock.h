@@ -37,11 +37,13 @@ struct FrameSummary {
   double p50_ms = 0.0, p99_ms = 0.0, max_ms = 0.0, mean_ms = 0.0;
   double wall_s = 0.0;
   // Presentation, from frames with a flip time (KMS): intervals between
-  // successive flips, jitter = |interval - frame period|, photon = start -> flip.
+  // successive flips, jitter = |interval - frame period|, photon = start -> flip,
+  // flip wait = render end -> flip (the wait for vblank, plus the present blit).
   std::uint64_t flips = 0;
   double flip_interval_mean_ms = 0.0, flip_interval_p99_ms = 0.0, flip_interval_max_ms = 0.0;
   double flip_jitter_p99_ms = 0.0, flip_jitter_max_ms = 0.0;
   double photon_mean_ms = 0.0, photon_p99_ms = 0.0;
+  double flip_wait_mean_ms = 0.0, flip_wait_p99_ms = 0.0;
 };
 
 class FrameClock {
