@@ -46,7 +46,7 @@ fi
 
 # Kernel image and the modules we need.
 # The stamp names the module set: a cache from before the DRM modules is re-extracted.
-MODSTAMP=$KDIR/fs/.modules-can-9p-drm
+MODSTAMP=$KDIR/fs/.modules-can-9p-drm-evdev
 if [[ ! -f $KDIR/vmlinuz || ! -f $MODSTAMP ]]; then
   (cd "$CACHE" && ls ${KPKG}_*.deb >/dev/null 2>&1 || apt-get download "$KPKG" >/dev/null 2>&1)
   rm -rf "$KDIR/fs" && mkdir -p "$KDIR/fs"
@@ -57,7 +57,8 @@ if [[ ! -f $KDIR/vmlinuz || ! -f $MODSTAMP ]]; then
     './lib/modules/*/kernel/net/9p/*' './lib/modules/*/kernel/fs/9p/*' \
     './lib/modules/*/kernel/fs/netfs/*' './lib/modules/*/kernel/fs/fscache/*' \
     './lib/modules/*/kernel/drivers/gpu/drm/drm.ko' './lib/modules/*/kernel/drivers/gpu/drm/drm_kms_helper.ko' \
-    './lib/modules/*/kernel/drivers/gpu/drm/drm_shmem_helper.ko' './lib/modules/*/kernel/drivers/gpu/drm/virtio/*'
+    './lib/modules/*/kernel/drivers/gpu/drm/drm_shmem_helper.ko' './lib/modules/*/kernel/drivers/gpu/drm/virtio/*' \
+    './lib/modules/*/kernel/drivers/input/evdev.ko'
   cp "$KDIR/fs/boot/vmlinuz-$KVER" "$KDIR/vmlinuz"
   touch "$MODSTAMP"
 fi
@@ -113,7 +114,7 @@ while read -r verb path _; do
   if [[ $path == *.xz ]]; then xz -dc "$path" > "$R/modules/$name"; else cp "$path" "$R/modules/$name"; fi
   echo "$name" >> "$R/modules/order"
   n=$((n + 1))
-done < <(modprobe -a -d "$MODROOT" -S "$KVER" --show-depends configfs can can-raw can-dev vcan gpio-sim virtio_pci 9pnet_virtio 9p virtio-gpu)
+done < <(modprobe -a -d "$MODROOT" -S "$KVER" --show-depends configfs can can-raw can-dev vcan gpio-sim virtio_pci 9pnet_virtio 9p virtio-gpu evdev)
 
 cat > "$R/init" <<INIT
 #!/busybox sh
@@ -153,8 +154,9 @@ fi
 if [ -c /dev/dri/card0 ] && [ -x /build/app/svs ]; then
   # The still demo frame, full screen, flipped every frame. Once frame
   # $KMS_READY_FRAME is captured it has been on screen: the host is told to
-  # grab the screen, answers on ttyS1, and the run ends by SIGINT (which still
-  # writes timing.json). qemu's virtio-gpu here is 2D only (no virgl), so GBM
+  # grab the screen, then types q on the guest's PS/2 keyboard (qemu's
+  # sendkey) and answers on ttyS1; svs, reading evdev, quits by that key. If it
+  # does not within 60 s, SIGINT ends it (exit 130: the check fails). qemu's virtio-gpu here is 2D only (no virgl), so GBM
   # and EGL must both take Mesa's kms_swrast (llvmpipe into dumb buffers).
   export GBM_ALWAYS_SOFTWARE=1 LIBGL_ALWAYS_SOFTWARE=1
   \$B mkdir -p /tmp/kms
@@ -165,12 +167,13 @@ if [ -c /dev/dri/card0 ] && [ -x /build/app/svs ]; then
   while [ ! -f /tmp/kms/frame_$(printf %05d $KMS_READY_FRAME).png ] && \$B kill -0 \$svs_pid 2>/dev/null; do \$B sleep 0.2; done
   echo "KMS_SCREEN_READY"
   read -t 60 ack < /dev/ttyS1 || echo "guest: no answer from the host on ttyS1"
-  \$B kill -INT \$svs_pid 2>/dev/null
+  i=0
+  while \$B kill -0 \$svs_pid 2>/dev/null && [ \$i -lt 300 ]; do \$B sleep 0.2; i=\$((i + 1)); done
+  \$B kill -INT \$svs_pid 2>/dev/null && echo "guest: svs did not quit by the q key"
   wait \$svs_pid
   kms_rc=\$?
   \$B grep -a "svs run: frames\|svs: KMS" /out/kms-run.log
   \$B cp /tmp/kms/timing.json /out/ 2>/dev/null
-  # 130: stopped by SIGINT, as asked.
   echo "guest: KMS run ends at \$(\$B cut -d' ' -f1 /proc/uptime) s"
   echo "KMS=\$kms_rc"
 else
@@ -181,8 +184,8 @@ INIT
 chmod +x "$R/init"
 (cd "$R" && find . | cpio -o -H newc 2>/dev/null | gzip -1 > "$WORK/initrd.gz")
 
-# The KMS run, judged on the host: svs stopped by the SIGINT it was sent (130),
-# every rendered frame flipped, and the grabbed screen equal to svs render's
+# The KMS run, judged on the host: svs quit by the q key (exit 0), every
+# rendered frame flipped, and the grabbed screen equal to svs render's
 # frame of the same config and size. Prints one line; non-zero on a failure.
 check_kms() {
   local status=$1
@@ -191,9 +194,9 @@ check_kms() {
     [[ "${CI:-}" == true ]] && { echo "kernel-tests: the KMS run must run on CI" >&2; return 1; }
     return 0
   fi
-  if [[ $status != 130 ]]; then
+  if [[ $status != 0 ]]; then
     sed 's/^/  kms | /' "$OUT/kms-run.log" 2>/dev/null | tail -n 20 >&2
-    echo "FAILED (svs run --kms exit ${status:-none}, expected 130 from SIGINT)"; return 1
+    echo "FAILED (svs run --kms exit ${status:-none}, expected 0: quit by the q key)"; return 1
   fi
   [[ -f $OUT/timing.json ]] || { echo "FAILED (no timing.json)"; return 1; }
   local stats
@@ -237,7 +240,7 @@ qpid=$!
 # The screen is grabbed while svs shows its frame (it restores the console's at exit).
 while kill -0 "$qpid" 2>/dev/null; do
   if grep -aq KMS_SCREEN_READY "$LOG"; then
-    python3 "$SRC/scripts/qemu_screendump.py" "$MON" "$SCREEN" "$TTY1" || echo "kernel-tests: screendump failed"
+    python3 "$SRC/scripts/qemu_screendump.py" "$MON" "$SCREEN" "$TTY1" q || echo "kernel-tests: screendump failed"
     break
   fi
   sleep 0.2

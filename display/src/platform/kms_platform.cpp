@@ -270,9 +270,17 @@ class KmsPlatform final : public Platform {
     if (!fb) return fb.error();
     flip_pending_ = true;
     if (drmModePageFlip(out_.fd, out_.crtc_id, *fb, DRM_MODE_PAGE_FLIP_EVENT, this) != 0) {
+      const int err = errno;
       flip_pending_ = false;
-      return kms_error(std::string("drmModePageFlip on ") + out_.connector + ": " + std::strerror(errno));
+      gbm_surface_release_buffer(gbm_surface_, locked_);  // never shown: GBM may reuse it
+      locked_ = nullptr;
+      return kms_error(std::string("drmModePageFlip on ") + out_.connector + ": " + std::strerror(err));
     }
+    return wait_for_flip();
+  }
+
+  // The flip event of the buffer just queued; then the one it replaced is free.
+  Status wait_for_flip() {
     drmEventContext events{};
     events.version = 2;
     events.page_flip_handler = &KmsPlatform::on_flip;
