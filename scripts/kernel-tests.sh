@@ -219,7 +219,7 @@ PY
   local match
   match=$("$BUILD/tests/display/svs_image_match" "$SCREEN" "$WORK/render.png") || { echo "FAILED ($summary; $match)"; return 1; }
   # SVS_KMS_SCREEN_PNG=FILE keeps the grabbed screen (docs/images/kms_screen.png is one).
-  if [[ -n ${SVS_KMS_SCREEN_PNG:-} ]]; then oiiotool --nosoftwareattrib "$SCREEN" --eraseattrib "Software|Exif:ImageHistory|DateTime" -o "$SVS_KMS_SCREEN_PNG" >&2 || return 1; fi
+  if [[ -n ${SVS_KMS_SCREEN_PNG:-} ]]; then oiiotool --nosoftwareattrib "$SCREEN" -o "$SVS_KMS_SCREEN_PNG" >&2 || return 1; fi
   echo "ok ($summary; screen vs svs render: ${match#svs_image_match: })"
 }
 
