@@ -14,13 +14,19 @@
 # The guest also has a virtio-gpu display: svs run --kms draws on it through
 # Mesa's GBM software path (kms_swrast) and page-flips every frame; the host
 # grabs the screen with the qemu monitor's screendump and compares it with
-# svs render's frame of the same pose (the golden tolerance), and checks the
+# svs render's frame of the same pose (the golden tolerance), types q on the
+# guest's keyboard (svs must quit by it, read through evdev), and checks the
 # flip records of the run's timing.json (frames flipped = frames rendered).
+# Under TCG a 320x240 frame takes ~1.5-2 s, so the 1 Hz clock misses every
+# slot, and virtio-gpu completes a flip without waiting for a vblank: the flip
+# intervals there are the render time, not a refresh period (SVS_KMS_RATE
+# sets the rate).
 #
 #   bash scripts/kernel-tests.sh [BUILD_DIR]     (default build/release)
 #
 # Downloads (~210 MB, once) are cached in $SVS_KERNEL_CACHE (~/.cache/svs-kernel).
-# Exit status: the test binary's, or non-zero if the guest did not report one.
+# Exit status: the test binary's, or non-zero if the guest did not report one,
+# the CAN replay or the KMS run failed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=$(realpath "${1:-build/release}")
@@ -156,8 +162,9 @@ if [ -c /dev/dri/card0 ] && [ -x /build/app/svs ]; then
   # $KMS_READY_FRAME is captured it has been on screen: the host is told to
   # grab the screen, then types q on the guest's PS/2 keyboard (qemu's
   # sendkey) and answers on ttyS1; svs, reading evdev, quits by that key. If it
-  # does not within 60 s, SIGINT ends it (exit 130: the check fails). qemu's virtio-gpu here is 2D only (no virgl), so GBM
-  # and EGL must both take Mesa's kms_swrast (llvmpipe into dumb buffers).
+  # does not within 60 s, SIGINT ends it (exit 130: the check fails).
+  # qemu's virtio-gpu here is 2D only (no virgl), so GBM and EGL must both
+  # take Mesa's kms_swrast (llvmpipe into dumb buffers).
   export GBM_ALWAYS_SOFTWARE=1 LIBGL_ALWAYS_SOFTWARE=1
   \$B mkdir -p /tmp/kms
   echo "guest: KMS run starts at \$(\$B cut -d' ' -f1 /proc/uptime) s"

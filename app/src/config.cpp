@@ -797,16 +797,6 @@ std::vector<ConfigField> make_fields() {
                       [](auto& c) -> auto& { return c.run.frames; }));
   f.push_back(boolean("run", "window", "", "show an X11 window instead of headless",
                       [](auto& c) -> auto& { return c.run.window; }));
-  f.push_back(choice<DisplayPlatform>("display", "platform", "",
-                                      "where frames go: headless (EGL surfaceless), x11 (a window, as --window), kms "
-                                      "(full screen on a DRM/KMS connector, as --kms; the mode's size is the view size)",
-                                      {{"headless", DisplayPlatform::kHeadless}, {"x11", DisplayPlatform::kX11},
-                                       {"kms", DisplayPlatform::kKms}},
-                                      [](auto& c) -> auto& { return c.display.platform; }));
-  f.push_back(text("display", "connector", "connector", "KMS connector: auto (the first connected) or its name, e.g. HDMI-A-1",
-                   [](auto& c) -> auto& { return c.display.connector; }));
-  f.push_back(text("display", "mode", "mode", "KMS mode WIDTHxHEIGHT or WIDTHxHEIGHT@HZ (empty: the preferred mode)",
-                   [](auto& c) -> auto& { return c.display.mode; }));
   f.push_back(text("run", "output_dir", "out-dir", "folder for captured frames and timing JSON",
                    [](auto& c) -> auto& { return c.run.output_dir; }));
   f.push_back(integer("run", "capture_every", "capture-every", 0, 100000000, "write every Nth frame as PNG (0 = none)",
@@ -821,6 +811,16 @@ std::vector<ConfigField> make_fields() {
                       [](auto& c) -> auto& { return c.run.health.clear_after_frames; }));
   f.push_back(boolean("run", "watch_config", "", "reload the --config file when it changes (svs run)",
                       [](auto& c) -> auto& { return c.run.watch_config; }));
+  f.push_back(choice<DisplayPlatform>("display", "platform", "",
+                                      "where frames go: headless (EGL surfaceless), x11 (a window, as --window), kms "
+                                      "(full screen on a DRM/KMS connector, as --kms; the mode's size is the view size)",
+                                      {{"headless", DisplayPlatform::kHeadless}, {"x11", DisplayPlatform::kX11},
+                                       {"kms", DisplayPlatform::kKms}},
+                                      [](auto& c) -> auto& { return c.display.platform; }));
+  f.push_back(text("display", "connector", "connector", "KMS connector: auto (the first connected) or its name, e.g. HDMI-A-1",
+                   [](auto& c) -> auto& { return c.display.connector; }));
+  f.push_back(text("display", "mode", "mode", "KMS mode WIDTHxHEIGHT or WIDTHxHEIGHT@HZ (empty: the preferred mode)",
+                   [](auto& c) -> auto& { return c.display.mode; }));
   add_degrade_fields(f);
   f.push_back(choice<symbology::Declutter>("symbology", "declutter", "declutter", "PFD declutter level (docs/symbology.md)",
                                            {{"full", symbology::Declutter::kFull},
