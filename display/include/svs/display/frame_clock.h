@@ -38,7 +38,8 @@ struct FrameSummary {
   double wall_s = 0.0;
   // Presentation, from frames with a flip time (KMS): intervals between
   // successive flips, jitter = |interval - frame period|, photon = start -> flip,
-  // flip wait = render end -> flip (the wait for vblank, plus the present blit).
+  // flip wait = render end -> flip (what svs run does between them: coverage
+  // read-back, present blit, swap; then the wait for the vblank).
   std::uint64_t flips = 0;
   double flip_interval_mean_ms = 0.0, flip_interval_p99_ms = 0.0, flip_interval_max_ms = 0.0;
   double flip_jitter_p99_ms = 0.0, flip_jitter_max_ms = 0.0;
