@@ -77,7 +77,7 @@ Status PcapWriter::write(const Packet& p) {
   put16(pkt, u + 2, p.dst_port);
   put16(pkt, u + 4, static_cast<std::uint32_t>(udp_len));
   // UDP checksum 0: "not computed" for IPv4; Wireshark accepts it for IPv6 captures too.
-  std::memcpy(&pkt[u + 8], p.bytes.data(), p.bytes.size());
+  if (!p.bytes.empty()) std::memcpy(&pkt[u + 8], p.bytes.data(), p.bytes.size());  // an empty datagram is legal UDP
   pcap_pkthdr h{};
   h.ts.tv_sec = static_cast<time_t>(p.wall_time_us / 1000000);
   h.ts.tv_usec = static_cast<suseconds_t>(p.wall_time_us % 1000000);
