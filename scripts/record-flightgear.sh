@@ -9,6 +9,7 @@
 # manifest. Runs under its own Xvfb.
 #
 #   bash scripts/record-flightgear.sh OUT_DIR [SECONDS]     (default 20; root or sudo)
+#   SVS_FG_RATE=10: FlightGear's output rate (default 30 Hz)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:?usage: record-flightgear.sh OUT_DIR [SECONDS]}
@@ -38,6 +39,6 @@ done
 sleep 1
 LOG=${TMPDIR:-/tmp}/record-flightgear.fgfs.log
 DISPLAY=$DISP python3 scripts/flightgear_e2e.py record --lat 22.05 --lon -159.36 --altitude 5500 --heading 280 \
-  --elevator-trim "${SVS_FG_TRIM:-0.05}" --rate 30 --log "$LOG" --fly-s "$SECS" -- \
+  --elevator-trim "${SVS_FG_TRIM:-0.05}" --rate "${SVS_FG_RATE:-30}" --log "$LOG" --fly-s "$SECS" -- \
   "$SVS" record --udp "fgfs-native:5501,fgfs:5500" --dem "$DEM" --out-dir "$OUT"
 echo "record-flightgear: $(du -sh "$OUT" | cut -f1) in $OUT"
