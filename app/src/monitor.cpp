@@ -94,16 +94,12 @@ int run_monitor(const MonitorOptions& o) {
     }
     const auto src = store.add_source({"uat:" + o.uat, datalink::default_priority(datalink::Protocol::kGdl90), 0.0, datalink::Protocol::kGdl90});
     std::vector<datalink::NexradBlock> blocks;
-    double n = -90, s = 90, w = 180, e = -180;
     int max_level = 0;
     for (const auto& [key, b] : cap->blocks) {
       blocks.push_back(b);
-      n = std::max(n, b.north_lat_deg);
-      s = std::min(s, b.north_lat_deg - b.lat_size_deg);
-      w = std::min(w, b.west_lon_deg);
-      e = std::max(e, b.west_lon_deg + b.lon_size_deg);
       for (std::uint8_t v : b.bins) max_level = std::max<int>(max_level, v);
     }
+    const NexradExtent x = nexrad_extent(cap->blocks);
     store.publish_nexrad(src, blocks, Clock::now());
     for (std::uint64_t i = 0; i < cap->bad_lines; ++i) store.count_error(src, datalink::DecodeError::kBadText);
     std::fprintf(stderr,
@@ -112,7 +108,7 @@ int run_monitor(const MonitorOptions& o) {
                  o.uat.c_str(), static_cast<unsigned long long>(cap->lines), static_cast<unsigned long long>(cap->uplinks),
                  static_cast<unsigned long long>(cap->downlinks), static_cast<unsigned long long>(cap->bad_lines),
                  cap->bad_lines ? ", the first " : "", cap->first_error.c_str(), cap->blocks.size(),
-                 static_cast<unsigned long long>(cap->nexrad_blocks), s, n, w, e, max_level,
+                 static_cast<unsigned long long>(cap->nexrad_blocks), x.south, x.north, x.west, x.east, max_level,
                  static_cast<double>(nexrad_level_dbz(static_cast<std::uint8_t>(max_level))));
   }
   const auto interval = std::chrono::duration<double>(o.interval_s > 0 ? o.interval_s : 1.0);

@@ -18,6 +18,17 @@ float nexrad_level_dbz(std::uint8_t level) {
   return kDbz[std::min<std::uint8_t>(level, 7)];
 }
 
+NexradExtent nexrad_extent(const std::map<std::uint32_t, datalink::NexradBlock>& blocks) {
+  NexradExtent x;
+  for (const auto& [key, b] : blocks) {
+    x.north = std::max(x.north, b.north_lat_deg);
+    x.south = std::min(x.south, b.north_lat_deg - b.lat_size_deg);
+    x.west = std::min(x.west, b.west_lon_deg);
+    x.east = std::max(x.east, b.west_lon_deg + b.lon_size_deg);
+  }
+  return x;
+}
+
 NexradWeather nexrad_weather(const std::map<std::uint32_t, datalink::NexradBlock>& blocks, const NexradGridOptions& o) {
   NexradWeather out;
   if (blocks.empty()) return out;
@@ -27,15 +38,9 @@ NexradWeather nexrad_weather(const std::map<std::uint32_t, datalink::NexradBlock
     lat0 = (*o.centre)[0];
     lon0 = (*o.centre)[1];
   } else {
-    double n = -90, s = 90, w = 180, e = -180;
-    for (const auto& [key, b] : blocks) {
-      n = std::max(n, b.north_lat_deg);
-      s = std::min(s, b.north_lat_deg - b.lat_size_deg);
-      w = std::min(w, b.west_lon_deg);
-      e = std::max(e, b.west_lon_deg + b.lon_size_deg);
-    }
-    lat0 = 0.5 * (n + s);
-    lon0 = 0.5 * (w + e);
+    const NexradExtent x = nexrad_extent(blocks);
+    lat0 = 0.5 * (x.north + x.south);
+    lon0 = 0.5 * (x.west + x.east);
   }
   const double half_lat = o.radius_km * 1000.0 / units::metres_per_deg_lat(lat0);
   const double half_lon = o.radius_km * 1000.0 / units::metres_per_deg_lon(lat0);

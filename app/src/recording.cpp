@@ -217,16 +217,6 @@ Status apply_stream_overrides(const RecordingSource& src, RecordingManifest& m, 
 
 }  // namespace
 
-std::vector<RecordedFile> config_files(const Config& cfg) {
-  std::vector<RecordedFile> out;
-  Config c = cfg;
-  for (const FileKey& k : kFileKeys) {
-    const std::string& p = k.ref(c);
-    if (!p.empty()) out.push_back({k.key, p, 0, 0});
-  }
-  return out;
-}
-
 Result<RecordedFile> describe_file(const std::string& key, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return make_error(ErrorCode::kIo, key + ": cannot read " + path);

@@ -172,7 +172,7 @@ Result<ReplayResult> run_replay(const ReplayOptions& options) {
       const bool seen = std::any_of(plan.streams.begin(), plan.streams.end(), [&](const auto& x) { return x.protocol == s.protocol; });
       if (seen) return make_error(ErrorCode::kConfig, plan.name + ": two recorded streams carry " + datalink::to_string(s.protocol) + "; a replay delivers one per protocol");
       if (s.can && options.can_interface.empty()) {
-        return make_error(ErrorCode::kConfig, plan.name + " holds " + datalink::to_string(s.protocol) + " over CAN: give --can-interface IFACE (e.g. vcan0)");
+        return make_error(ErrorCode::kConfig, plan.name + " holds " + datalink::to_string(s.protocol) + " over CAN: give --can IFACE (e.g. vcan0)");
       }
       const double measured = rec->period_s[i];
       plan.streams.push_back({s.protocol, measured > 0.0 ? measured : datalink::default_expected_period_s(s.protocol)});

@@ -195,17 +195,9 @@ Result<GoldenReport> check_against_golden(const std::string& out_dir, const std:
         const display::Image diff = display::amplified_difference(*a, *b);
         const fs::path d(r.report_dir);
         if (Status s = display::write_image((d / f.difference).string(), diff); !s) return s.error();
-        if (Status s = display::write_image((d / f.side_by_side).string(), display::side_by_side(*a, *b)); !s) return s.error();
+        if (Status s = display::write_image((d / f.side_by_side).string(), display::side_by_side(*a, *b, diff)); !s) return s.error();
         // The report embeds a half-size copy (removed once embedded).
-        const display::Image parts = display::side_by_side(half(*a, false), half(*b, false));
-        display::Image small = parts;
-        const display::Image hd = half(diff, true);
-        const int x0 = 2 * hd.width;
-        for (int y = 0; y < hd.height && y < small.height; ++y) {
-          std::copy_n(hd.rgba.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * hd.width * 4),
-                      static_cast<std::size_t>(std::min(hd.width, small.width - x0)) * 4,
-                      small.rgba.begin() + static_cast<std::ptrdiff_t>((static_cast<std::size_t>(y) * small.width + x0) * 4));
-        }
+        const display::Image small = display::side_by_side(half(*a, false), half(*b, false), half(diff, true));
         if (Status s = display::write_image((d / ("half-" + f.side_by_side)).string(), small); !s) return s.error();
       }
     }

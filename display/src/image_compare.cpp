@@ -56,8 +56,7 @@ Image amplified_difference(const Image& a, const Image& b, float gain) {
   return out;
 }
 
-Image side_by_side(const Image& a, const Image& b, float gain) {
-  const Image diff = amplified_difference(a, b, gain);
+Image side_by_side(const Image& a, const Image& b, const Image& diff) {
   const Image* parts[] = {&a, &b, &diff};
   Image out;
   for (const Image* p : parts) {

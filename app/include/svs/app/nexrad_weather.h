@@ -23,6 +23,12 @@ namespace svs::app {
 // 5: 45-50, 6: 50-55, 7: 55 and above); level 0 is "no echo".
 float nexrad_level_dbz(std::uint8_t level);
 
+// The latitude/longitude box the blocks cover (degrees); the blocks must not be empty.
+struct NexradExtent {
+  double south = 90, north = -90, west = 180, east = -180;
+};
+NexradExtent nexrad_extent(const std::map<std::uint32_t, datalink::NexradBlock>& blocks);
+
 struct NexradGridOptions {
   std::optional<std::array<double, 2>> centre;  // (lat, lon); default: the middle of the blocks
   double radius_km = 150.0;                     // half side of the grid around the centre

@@ -51,8 +51,6 @@ struct RecordingManifest {
   std::vector<RecordedFile> files;
 };
 
-// The configuration keys that name input files, with a getter/setter each.
-std::vector<RecordedFile> config_files(const Config& cfg);
 // Size and CRC-32 of a file; an error names it.
 Result<RecordedFile> describe_file(const std::string& key, const std::string& path);
 

@@ -36,7 +36,7 @@ ImageMatch compare_images(const Image& a, const Image& b, const ImageTolerance& 
 // |a - b| per channel times gain (clamped), opaque: where and how much two frames differ.
 Image amplified_difference(const Image& a, const Image& b, float gain = 8.0f);
 
-// a | b | amplified difference, side by side at full size (the report's picture).
-Image side_by_side(const Image& a, const Image& b, float gain = 8.0f);
+// a | b | diff side by side (the report's picture); diff is usually amplified_difference(a, b).
+Image side_by_side(const Image& a, const Image& b, const Image& diff);
 
 }  // namespace svs::display
