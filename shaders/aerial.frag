@@ -52,8 +52,7 @@ void main() {
     o_colour = vec4(base, 1.0);
     return;
   }
-  vec4 far_point = u_inverse_view_projection * vec4(v_uv * 2.0 - 1.0, 1.0, 1.0);
-  vec3 ray = normalize(far_point.xyz / far_point.w);
+  vec3 ray = VIEW_RAY(v_uv);
   float mu = dot(ray, u_sun_direction);
   float e = elevation_coord(ray.z);
   if (layer == kLayerSky) {

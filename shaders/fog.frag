@@ -27,8 +27,7 @@ void main() {
   }
   vec3 rel;
   if (layer == kLayerSky) {  // sky: fog along a long ray, saturating near the horizon
-    vec4 far_point = u_inverse_view_projection * vec4(v_uv * 2.0 - 1.0, 1.0, 1.0);
-    rel = normalize(far_point.xyz / far_point.w) * 200000.0;
+    rel = VIEW_RAY(v_uv) * 200000.0;
   } else {
     rel = OWN(u_position).xyz;
   }

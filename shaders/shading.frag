@@ -24,8 +24,7 @@ uniform vec3 u_horizon_colour;
 layout(location = 0) out vec4 o_colour;
 
 vec3 gradient_sky(vec2 uv) {
-  vec4 far_point = u_inverse_view_projection * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
-  vec3 ray = normalize(far_point.xyz / far_point.w);
+  vec3 ray = VIEW_RAY(uv);
   float t = pow(clamp(ray.z, 0.0, 1.0), 0.45);
   return ray.z >= 0.0 ? mix(u_horizon_colour, u_zenith_colour, t)
                       : mix(u_horizon_colour, u_horizon_colour * 0.75, clamp(-ray.z * 3.0, 0.0, 1.0));

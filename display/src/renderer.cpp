@@ -559,8 +559,9 @@ Status Renderer::Impl::render_forward(const FrameView& view, FrameContext& frame
   glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer());
   glViewport(0, 0, sw, sh);
   if (Status s = forward_frame->draw_sky(v, frame); !s) return s;
-  coverage->run_packed(t.colour_texture(), sw, sh);
   laps.lap("sky");
+  coverage->run_packed(t.colour_texture(), sw, sh);
+  laps.lap("coverage");
   // 3. The passes that read around their pixel, into the scene target.
   const GLuint scene_fbo = full_size ? output_framebuffer() : t.scene_framebuffer();
   glBindFramebuffer(GL_FRAMEBUFFER, scene_fbo);

@@ -1,6 +1,7 @@
 #include "sea_surface.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -67,6 +68,57 @@ void set_sea_uniforms(GLuint program, const SeaSurface& sea) {
   glUniform3fv(loc("u_sea_view_forward"), 1, glm::value_ptr(sea.view_forward));
   glUniform2fv(loc("u_sea_geo_eye_deg"), 1, glm::value_ptr(sea.geo_eye_deg));
   glUniformMatrix2fv(loc("u_sea_geo_per_m"), 1, GL_FALSE, glm::value_ptr(sea.geo_per_m));
+}
+
+SeaSkySplit split_sea_and_sky(const SeaSurface& sea, const glm::mat4& inverse_view_projection, int width_px,
+                              int height_px) {
+  constexpr int kSamples = 33;  // per axis, the image's edges included
+  const glm::dmat4 inverse(inverse_view_projection);
+  const glm::dvec3 up(sea.up);
+  const double horizon_mu = -std::sqrt(sea.dip_sine_squared());  // the ray's dot with up at the horizon
+  std::array<glm::dvec3, kSamples * kSamples> rays;
+  double spacing = 0.0;  // the largest angle between neighbouring samples
+  for (int j = 0; j < kSamples; ++j) {
+    for (int i = 0; i < kSamples; ++i) {
+      const glm::dvec2 uv(static_cast<double>(i) / (kSamples - 1), static_cast<double>(j) / (kSamples - 1));
+      const glm::dvec4 far = inverse * glm::dvec4(uv * 2.0 - 1.0, 1.0, 1.0);
+      const glm::dvec3 ray = glm::normalize(glm::dvec3(far) / far.w);
+      rays[static_cast<std::size_t>(j * kSamples + i)] = ray;
+      if (i > 0) spacing = std::max(spacing, std::acos(std::clamp(glm::dot(ray, rays[j * kSamples + i - 1]), -1.0, 1.0)));
+      if (j > 0) spacing = std::max(spacing, std::acos(std::clamp(glm::dot(ray, rays[(j - 1) * kSamples + i]), -1.0, 1.0)));
+    }
+  }
+  // A pixel's ray is within half a spacing of a sample's (its dot with up
+  // within that angle), one sample step from it on screen.
+  const double margin = spacing;
+  struct Bounds {
+    int i0 = kSamples, j0 = kSamples, i1 = -1, j1 = -1;
+    void add(int i, int j) {
+      i0 = std::min(i0, i);
+      j0 = std::min(j0, j);
+      i1 = std::max(i1, i);
+      j1 = std::max(j1, j);
+    }
+    ScreenBox box(int w, int h) const {
+      if (i1 < 0) return {};
+      const auto px = [](int k, int size) {
+        return static_cast<int>(std::clamp(static_cast<double>(k) / (kSamples - 1) * size, 0.0, static_cast<double>(size)));
+      };
+      const auto px_up = [](int k, int size) {
+        return static_cast<int>(std::clamp(std::ceil(static_cast<double>(k) / (kSamples - 1) * size), 0.0, static_cast<double>(size)));
+      };
+      return {px(i0 - 1, w), px(j0 - 1, h), px_up(i1 + 1, w), px_up(j1 + 1, h)};
+    }
+  };
+  Bounds sky, water;
+  for (int j = 0; j < kSamples; ++j) {
+    for (int i = 0; i < kSamples; ++i) {
+      const double mu = glm::dot(rays[static_cast<std::size_t>(j * kSamples + i)], up);
+      if (!sea.on || mu > horizon_mu - margin) sky.add(i, j);
+      if (sea.on && mu < horizon_mu + margin) water.add(i, j);
+    }
+  }
+  return {sky.box(width_px, height_px), water.box(width_px, height_px)};
 }
 
 void draw_where_no_terrain(GLuint vao) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <glm/mat2x2.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -38,6 +39,23 @@ struct SeaSurface {
 SeaSurface sea_surface(const Camera& camera, bool on);
 
 void set_sea_uniforms(GLuint program, const SeaSurface& sea);
+
+// Where on screen the sky and the sea may be: a pixel box for each, found by
+// sampling view rays on a grid and keeping every sample whose ray is within
+// the grid's angular spacing of the horizon's dip on the side in question, a
+// spacing wider. Conservative: every pixel whose ray meets the sea (as
+// common/sea.glsl decides) is in the sea's box, every other in the sky's; the
+// two overlap along the horizon. The forward frame scissors each program to
+// its box, so a pixel runs one of the two programs but on the horizon.
+struct ScreenBox {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // pixels, GL's (x, y from the bottom), [x0, x1) x [y0, y1)
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+struct SeaSkySplit {
+  ScreenBox sky, sea;
+};
+SeaSkySplit split_sea_and_sky(const SeaSurface& sea, const glm::mat4& inverse_view_projection, int width_px,
+                              int height_px);
 
 // A far-plane triangle under the depth test (shaders/fullscreen_far.vert): shades
 // only the pixels no terrain covered; leaves the depth test on, the depth mask on.

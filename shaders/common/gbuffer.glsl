@@ -36,6 +36,11 @@ vec4 fw_own(int s) {
   return s == 0 ? u_albedo_own : (s == 1 ? u_normal_own : (s == 2 ? u_position_own : (s == 3 ? u_material_own : u_geo_own)));
 }
 #define OWN(s) fw_own(s)
+// The pixel's unit view ray (scene ENU), set once by the generated main():
+// the terrain's from its own position, the sky's and the sea's from the far
+// plane's point interpolated by fullscreen_far.vert (no matrix per pixel).
+vec3 fw_ray;
+#define VIEW_RAY(uv) fw_ray
 // No NEIGHBOUR: a pass that reads around its pixel cannot run in the terrain's fragment.
 #define layer_here() floor(u_albedo_own.a * 255.0 + 0.5)
 #elif defined(SVS_FORWARD_TARGETS)
@@ -71,6 +76,15 @@ float layer_at(vec2 uv) { return floor(texture(u_albedo, uv).a * 255.0 + 0.5); }
 #define OWN(s) texture(s, v_uv)
 #define NEIGHBOUR(s, offset) texture(s, v_uv + vec2(offset) * u_texel)
 #define layer_here() floor(OWN(u_albedo).a * 255.0 + 0.5)
+#endif
+#if !defined(SVS_FORWARD_FRAGMENT)
+// The pixel's unit view ray through uv from the inverse view-projection
+// (rotation only: the eye at the origin), which the pass declares.
+vec3 ray_through(mat4 inverse_view_projection, vec2 uv) {
+  vec4 far_point = inverse_view_projection * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
+  return normalize(far_point.xyz / far_point.w);
+}
+#define VIEW_RAY(uv) ray_through(u_inverse_view_projection, uv)
 #endif
 bool is_surface(float layer) { return layer == kLayerTerrain || layer == kLayerWater; }
 // Per-layer switch: bit i of mask set = the pass applies to layer i.

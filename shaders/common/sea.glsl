@@ -25,8 +25,12 @@ struct SeaPoint {
 };
 
 vec3 sea_view_ray(vec2 uv) {
+#if defined(SVS_FORWARD_FRAGMENT)
+  return fw_ray;  // common/gbuffer.glsl: set once per pixel
+#else
   vec4 far_point = u_inverse_view_projection * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
   return normalize(far_point.xyz / far_point.w);
+#endif
 }
 
 // The near intersection of the ray with the sphere, in the form that keeps
@@ -45,15 +49,29 @@ bool sea_point(vec3 ray, out SeaPoint p) {
 }
 
 #if defined(SVS_FORWARD_FRAGMENT)
-// The forward frame's sky fragment: the G-buffer values of the sea where the
-// ray meets it (true), of the sky elsewhere.
-bool sea_or_sky_own() {
-  SeaPoint p;
+// The forward frame draws the sky and the sea as two programs, each
+// discarding the other's pixels first: on a SIMD rasteriser a branch runs both
+// sides for every pixel of a block, and a block that discards all its pixels
+// stops there, so each pixel pays for one of the two and only the blocks on
+// the horizon pay for both (docs/performance.md).
+
+// The sky's G-buffer values: constants, so the passes' surface code folds away.
+void sky_own() {
   u_albedo_own = vec4(0.0);
   u_normal_own = vec4(0.0);
   u_position_own = vec4(0.0, 0.0, 0.0, kSkyDepth);
   u_material_own = vec4(0.0);
   u_geo_own = vec4(0.0);
+}
+
+bool is_sea_pixel() {
+  SeaPoint p;
+  return sea_point(sea_view_ray(v_uv), p);
+}
+
+// The sea's G-buffer values where the ray meets it (true).
+bool sea_own() {
+  SeaPoint p;
   if (!sea_point(sea_view_ray(v_uv), p)) return false;
   u_albedo_own = vec4(kWater, kLayerWater / 255.0);
   u_normal_own = vec4(p.normal, p.n_dot_v);

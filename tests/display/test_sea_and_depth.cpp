@@ -6,7 +6,11 @@
 #include <cmath>
 #include <filesystem>
 
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
 #include "render_fixture.h"
+#include "sea_surface.h"
 #include "svs/core/units.h"
 #include "svs/display/platform.h"
 
@@ -99,6 +103,78 @@ TEST_F(SeaAndDepth, SeaHorizonSitsAtTheDipAngleInBothFrames) {
       EXPECT_LE(worst, 1) << (frame == FramePath::kForward ? "forward" : "deferred") << " frame, " << ft
                           << " ft: the horizon row off the dip angle's";
     }
+  }
+}
+
+// The forward frame scissors its sky and sea programs to boxes found from a
+// grid of rays (sea_surface.h): every pixel whose ray meets the sea must be in
+// the sea's box and every other in the sky's, whatever the attitude, and in
+// level flight the boxes must split the screen (else nothing is saved).
+TEST_F(SeaAndDepth, SkyAndSeaBoxesHoldEveryPixelOfTheirSide) {
+  struct Case {
+    double ft, pitch, roll;
+  };
+  for (const Case c : {Case{500, 0, 0}, Case{3000, -3, 0}, Case{45000, 0, 0}, Case{3000, -10, 70}, Case{3000, 0, 170},
+                       Case{30000, -60, 10}, Case{3000, 30, -20}, Case{3000, -89, 0}, Case{3000, 89, 45}}) {
+    AircraftPose pose = over_open_sea(c.ft, c.pitch);
+    pose.roll_deg = c.roll;
+    const Camera camera = camera_at(pose);
+    const SeaSurface sea = sea_surface(camera, true);
+    const glm::dmat4 inverse = glm::inverse(camera.projection() * camera.view_rotation());
+    const SeaSkySplit split = split_sea_and_sky(sea, glm::mat4(inverse), kW, kH);
+    const double dip_s = sea.dip_sine_squared();
+    const auto inside = [](const ScreenBox& b, int x, int y) { return x >= b.x0 && x < b.x1 && y >= b.y0 && y < b.y1; };
+    std::size_t sea_pixels = 0;
+    for (int y = 0; y < kH; ++y) {  // GL rows, from the bottom
+      for (int x = 0; x < kW; ++x) {
+        const glm::dvec4 far = inverse * glm::dvec4((x + 0.5) / kW * 2.0 - 1.0, (y + 0.5) / kH * 2.0 - 1.0, 1.0, 1.0);
+        const double mu = glm::dot(glm::normalize(glm::dvec3(far) / far.w), glm::dvec3(sea.up));
+        const bool is_sea = mu < 0.0 && mu * mu - dip_s >= 0.0;  // common/sea.glsl's test
+        sea_pixels += is_sea;
+        ASSERT_TRUE(inside(is_sea ? split.sea : split.sky, x, y))
+            << c.ft << " ft, pitch " << c.pitch << ", roll " << c.roll << ": " << (is_sea ? "sea" : "sky")
+            << " pixel (" << x << ", " << y << ") outside its box";
+      }
+    }
+    if (c.pitch == 0.0 && c.roll == 0.0) {  // level: the horizon a little under the centre
+      EXPECT_LT(split.sea.y1, kH * 6 / 10) << c.ft << " ft: the sea's box reaches the upper half";
+      EXPECT_GT(split.sky.y0, kH * 3 / 10) << c.ft << " ft: the sky's box reaches the lower part";
+    }
+    if (sea_pixels == 0) {
+      EXPECT_TRUE(split.sea.empty());
+    }
+  }
+  // No sea (the terrain removed): the sky's box is the whole screen.
+  const Camera level = camera_at(over_open_sea(3000.0));
+  const SeaSkySplit none = split_sea_and_sky(sea_surface(level, false),
+                                             glm::mat4(glm::inverse(level.projection() * level.view_rotation())), kW, kH);
+  EXPECT_TRUE(none.sea.empty());
+  EXPECT_EQ(none.sky.x0, 0);
+  EXPECT_EQ(none.sky.y0, 0);
+  EXPECT_EQ(none.sky.x1, kW);
+  EXPECT_EQ(none.sky.y1, kH);
+}
+
+// Rolled and inverted over the sea the forward frame (scissored sky and sea)
+// draws the layers the deferred frame (one sea pass over every pixel) draws.
+TEST_F(SeaAndDepth, ForwardSkyAndSeaMatchTheDeferredFrameRolledAndInverted) {
+  for (double roll : {70.0, 170.0, -120.0}) {
+    AircraftPose pose = over_open_sea(3000.0, -10.0);
+    pose.roll_deg = roll;
+    const Camera camera = camera_at(pose);
+    (void)render(camera, FramePath::kForward);
+    const FloatImage forward = read(GBufferQuantity::kLayer);
+    (void)render(camera, FramePath::kDeferred);
+    const FloatImage deferred = read(GBufferQuantity::kLayer);
+    std::size_t differ = 0, sea = 0;
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 0; x < kW; ++x) {
+        differ += forward.at(x, y) != deferred.at(x, y);
+        sea += forward.at(x, y) == 2.0f;
+      }
+    }
+    EXPECT_GT(sea, static_cast<std::size_t>(kW * kH / 10)) << "roll " << roll << ": no sea in view";
+    EXPECT_LE(differ, static_cast<std::size_t>(kW)) << "roll " << roll << ": layers differ between the frames";
   }
 }
 

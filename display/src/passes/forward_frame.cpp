@@ -138,17 +138,28 @@ void ForwardFrame::set_fragment_uniforms(const ForwardVariant& v, GLuint program
 }
 
 Status ForwardFrame::draw_sky(ForwardVariant& v, const FrameContext& frame) {
-  if (!v.sky) {
-    auto source = fused_fragment_source(v.fragment_parts, FusedSource::kSky);
-    if (!source) return source.error();
-    auto program = build_generated("fullscreen_far.vert", file_name("sky", v.fragment_parts), *source);
-    if (!program) return program.error();
-    v.sky = std::move(*program);
-  }
-  glUseProgram(v.sky->get());
-  set_fragment_uniforms(v, v.sky->get(), frame);
-  set_sea_uniforms(v.sky->get(), frame.sea);
-  draw_where_no_terrain(vao_.get());
+  const SeaSkySplit split = split_sea_and_sky(frame.sea, frame.inverse_view_projection, frame.width, frame.height);
+  const auto draw = [&](std::optional<gl::Program>& slot, FusedSource source, const char* stage,
+                        const ScreenBox& box) -> Status {
+    if (box.empty()) return {};
+    if (!slot) {
+      auto text = fused_fragment_source(v.fragment_parts, source);
+      if (!text) return text.error();
+      auto program = build_generated("fullscreen_far.vert", file_name(stage, v.fragment_parts), *text);
+      if (!program) return program.error();
+      slot = std::move(*program);
+    }
+    glUseProgram(slot->get());
+    set_fragment_uniforms(v, slot->get(), frame);
+    set_sea_uniforms(slot->get(), frame.sea);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(box.x0, box.y0, box.x1 - box.x0, box.y1 - box.y0);
+    draw_where_no_terrain(vao_.get());
+    glDisable(GL_SCISSOR_TEST);
+    return {};
+  };
+  if (Status s = draw(v.sky, FusedSource::kSky, "sky", split.sky); !s) return s;
+  if (Status s = draw(v.sea, FusedSource::kSea, "sea", split.sea); !s) return s;
   glActiveTexture(GL_TEXTURE0);
   return {};
 }

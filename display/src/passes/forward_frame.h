@@ -10,8 +10,9 @@
 //      transmittance in 5 bits, which hazes the edges drawn after) and the surface
 //      (RGBA32F: n.x, n.y, n.v, linear view depth), 20 bytes a pixel against
 //      the deferred G-buffer's 40 and its read-back;
-//   2. sky: the same passes with the sky's values, only where no terrain was
-//      drawn (a far-plane triangle under the depth test);
+//   2. sky and sea: the same passes with the sky's or the sea's values, only
+//      where no terrain was drawn (far-plane triangles under the depth test),
+//      each discarding the other's pixels first (common/sea.glsl);
 //   3. after: the passes that read around their pixel (edges) in one
 //      full-screen pass over the two targets, into the scene target;
 //   4. layers and weather volumes into the scene target, then the upscale to
@@ -70,7 +71,7 @@ struct ForwardVariant {
   std::vector<PostPass*> in_fragment;  // in the terrain's and the sky's shader, in order
   std::vector<PostPass*> after;        // the full-screen pass after (none: the colour is copied)
   std::vector<FusedPart> fragment_parts, after_parts;
-  std::optional<gl::Program> grid, lod, sky, after_program;  // built on first use
+  std::optional<gl::Program> grid, lod, sky, sea, after_program;  // built on first use
 };
 
 class ForwardFrame {

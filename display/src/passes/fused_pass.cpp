@@ -121,8 +121,9 @@ Result<std::string> fused_fragment_source(const std::vector<FusedPart>& parts, F
   const ShaderLookup lookup = embedded_shader_lookup();
   std::set<std::string> includes{"#include \"common/gbuffer.glsl\""};
   std::string bodies, calls;
-  const bool fragment = source == FusedSource::kTerrainFragment || source == FusedSource::kSky;
-  if (source == FusedSource::kSky) {  // the sea where the view ray meets it
+  const bool far = source == FusedSource::kSky || source == FusedSource::kSea;
+  const bool fragment = source == FusedSource::kTerrainFragment || far;
+  if (far) {  // the sea where the view ray meets it
     includes.insert("#include \"common/hypsometric.glsl\"");
     includes.insert("#include \"common/sea.glsl\"");
   }
@@ -152,6 +153,7 @@ Result<std::string> fused_fragment_source(const std::vector<FusedPart>& parts, F
   if (fragment) text += "#define SVS_FORWARD_FRAGMENT 1\n";
   // Declared before the includes: common/gbuffer.glsl's readers use them.
   if (!fragment) text += "in vec2 v_uv;\n";
+  if (far) text += "in vec3 v_far_ray;  // fullscreen_far.vert: the far plane's point, eye-relative (affine on screen)\n";
   text +=
       "uniform sampler2D u_colour;\n"
       "uniform vec2 u_texel;\n"
@@ -173,6 +175,7 @@ Result<std::string> fused_fragment_source(const std::vector<FusedPart>& parts, F
       text +=
           "  v_uv = gl_FragCoord.xy * u_texel;\n"
           "  surface_main();\n"
+          "  fw_ray = normalize(u_position_own.xyz);\n"
           "  fused_colour = vec4(u_albedo_own.rgb, 1.0);\n" +
           calls +
           "  float void_bit = u_material_own.b > 0.5 ? 4.0 : 0.0;\n"
@@ -181,15 +184,28 @@ Result<std::string> fused_fragment_source(const std::vector<FusedPart>& parts, F
           "  o_surface = vec4(u_normal_own.xy, u_normal_own.w, u_position_own.w);\n";
       break;
     case FusedSource::kSky:
+      // The sky, layer 0 at kSkyDepth, where no terrain was drawn and the
+      // view ray misses the sea (common/sea.glsl: why two programs).
       text +=
-          // The sea (common/sea.glsl) is a surface like the terrain's, with
-          // the beyond flag; the sky is layer 0 at kSkyDepth.
           "  v_uv = gl_FragCoord.xy * u_texel;\n"
-          "  bool sea = sea_or_sky_own();\n"
+          "  fw_ray = normalize(v_far_ray);\n"
+          "  if (is_sea_pixel()) discard;\n"
+          "  sky_own();\n"
+          "  fused_colour = vec4(u_albedo_own.rgb, 1.0);\n" +
+          calls +
+          "  o_colour = vec4(fused_colour.rgb, 0.0);\n"
+          "  o_surface = vec4(u_normal_own.xy, u_normal_own.w, u_position_own.w);\n";
+      break;
+    case FusedSource::kSea:
+      // The sea (common/sea.glsl) is a surface like the terrain's, with the beyond flag.
+      text +=
+          "  v_uv = gl_FragCoord.xy * u_texel;\n"
+          "  fw_ray = normalize(v_far_ray);\n"
+          "  if (!sea_own()) discard;\n"
           "  fused_colour = vec4(u_albedo_own.rgb, 1.0);\n" +
           calls +
           "  float haze = 16.0 * floor(clamp(fw_transmittance, 0.0, 1.0) * 15.0 + 0.5);\n"
-          "  o_colour = vec4(fused_colour.rgb, sea ? (kLayerWater + 8.0 + haze) / 255.0 : 0.0);\n"
+          "  o_colour = vec4(fused_colour.rgb, (kLayerWater + 8.0 + haze) / 255.0);\n"
           "  o_surface = vec4(u_normal_own.xy, u_normal_own.w, u_position_own.w);\n";
       break;
   }

@@ -30,7 +30,8 @@ struct FusedPart {
 enum class FusedSource {
   kGBuffer,          // a full-screen pass over the deferred G-buffer (the quality frame)
   kTerrainFragment,  // the forward frame's terrain fragment shader: gbuffer_terrain.frag's values, then the passes
-  kSky,              // the forward frame's sky, where no terrain was drawn: the passes with the sky's values
+  kSky,              // the forward frame's sky, where no terrain was drawn and no sea is: the passes with the sky's values
+  kSea,              // the forward frame's sea, where no terrain was drawn and the view ray meets the sea-level surface
   kForwardTargets,   // a full-screen pass over the forward frame's colour and surface targets (the edges)
 };
 
