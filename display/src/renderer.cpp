@@ -545,7 +545,7 @@ Status Renderer::Impl::render_forward(const FrameView& view, FrameContext& frame
   glViewport(0, 0, sw, sh);
   glClear(GL_DEPTH_BUFFER_BIT);  // colour and surface: every pixel is terrain or sky
   const double eye_height_m = frame.eye_height_m;
-  auto program = forward_frame->terrain_program(v, lod != nullptr);
+  auto program = forward_frame->terrain_program(v, lod != nullptr, settings.colouring.scheme);
   if (!program) return program.error();
   const auto pass_uniforms = [&](GLuint p) { forward_frame->set_fragment_uniforms(v, p, frame); };
   if (lod) {

@@ -117,11 +117,16 @@ ForwardVariant& ForwardFrame::variant(const FrameContext& frame, const std::vect
   return variants_.emplace(key, std::move(v)).first->second;
 }
 
-Result<GLuint> ForwardFrame::terrain_program(ForwardVariant& v, bool lod) {
-  std::optional<gl::Program>& slot = lod ? v.lod : v.grid;
+Result<GLuint> ForwardFrame::terrain_program(ForwardVariant& v, bool lod, ColourScheme scheme) {
+  const auto index = static_cast<std::size_t>(scheme);
+  std::optional<gl::Program>& slot = lod ? v.lod.at(index) : v.grid.at(index);
   if (!slot) {
     auto source = fused_fragment_source(v.fragment_parts, FusedSource::kTerrainFragment);
     if (!source) return source.error();
+    const std::string uniform = "uniform int u_scheme;";
+    const std::size_t at = source->find(uniform);
+    if (at == std::string::npos) return make_error(ErrorCode::kFormat, "gbuffer_terrain.frag: no u_scheme uniform");
+    source->replace(at, uniform.size(), "const int u_scheme = " + std::to_string(index) + ";");
     auto program = build_generated(lod ? "terrain_lod.vert" : "gbuffer_terrain.vert",
                                    file_name("terrain", v.fragment_parts), *source);
     if (!program) return program.error();

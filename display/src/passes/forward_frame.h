@@ -22,6 +22,7 @@
 // targets are kept per size (a few, as the scale controller settles).
 #pragma once
 
+#include <array>
 #include <list>
 #include <map>
 #include <memory>
@@ -71,7 +72,10 @@ struct ForwardVariant {
   std::vector<PostPass*> in_fragment;  // in the terrain's and the sky's shader, in order
   std::vector<PostPass*> after;        // the full-screen pass after (none: the colour is copied)
   std::vector<FusedPart> fragment_parts, after_parts;
-  std::optional<gl::Program> grid, lod, sky, sea, after_program;  // built on first use
+  // Built on first use; the terrain's per colour scheme (compiled in: a
+  // uniform switch would run every scheme's code on every pixel on llvmpipe).
+  std::array<std::optional<gl::Program>, 3> grid, lod;
+  std::optional<gl::Program> sky, sea, after_program;
 };
 
 class ForwardFrame {
@@ -85,7 +89,7 @@ class ForwardFrame {
   // The variant for the enabled passes, their mode switches read from frame.
   ForwardVariant& variant(const FrameContext& frame, const std::vector<PostPass*>& enabled);
   // The terrain's program over the grid mesh's or the chunked LOD's vertex stage.
-  Result<GLuint> terrain_program(ForwardVariant& v, bool lod);
+  Result<GLuint> terrain_program(ForwardVariant& v, bool lod, ColourScheme scheme);
   // Sets the in-fragment passes' uniforms (and the shared ones) on a program in use.
   void set_fragment_uniforms(const ForwardVariant& v, GLuint program, const FrameContext& frame) const;
 
