@@ -11,6 +11,7 @@ precision highp float;
 // Samplers default to lowp in GLSL ES; Mesa then fetches in 16 bits, which overflows metres.
 precision highp sampler2D;
 
+#include "common/aerial.glsl"
 #include "common/gbuffer.glsl"
 
 in vec2 v_uv;
@@ -28,23 +29,6 @@ uniform float u_mie_g;
 
 layout(location = 0) out vec4 o_colour;
 
-const float kPi = 3.14159265359;
-
-float elevation_coord(float sin_elev) {   // must match atmosphere.cpp
-  return 0.5 + 0.5 * sign(sin_elev) * sqrt(abs(sin_elev));
-}
-float distance_coord(float d) { return sqrt(clamp(d / u_max_distance_m, 0.0, 1.0)); }
-
-vec3 scattered(vec4 s, float mu) {
-  float rayleigh_phase = 3.0 / (16.0 * kPi) * (1.0 + mu * mu);
-  float g = u_mie_g;
-  float base = 1.0 + g * g - 2.0 * g * mu;  // x^1.5 as x * sqrt(x): no pow (exp2 + log2) per pixel
-  float mie_phase = 3.0 / (8.0 * kPi) * ((1.0 - g * g) * (1.0 + mu * mu)) / ((2.0 + g * g) * base * sqrt(base));
-  return u_sun_intensity * (s.rgb * rayleigh_phase + vec3(s.a) * mie_phase);
-}
-
-vec3 tone(vec3 radiance) { return 1.0 - exp(-u_exposure * radiance); }
-
 void main() {
   vec3 base = texelFetch(u_colour, ivec2(gl_FragCoord.xy), 0).rgb;
   float layer = layer_here();
@@ -52,20 +36,27 @@ void main() {
     o_colour = vec4(base, 1.0);
     return;
   }
+#if defined(SVS_AERIAL_PER_VERTEX)
+  // The forward terrain's fragment (never the sky): interpolated from its
+  // vertices (common/aerial_vertex.glsl).
+  vec3 transmittance = v_aerial_transmittance;
+  vec3 inscatter = v_aerial_inscatter;
+#else
   vec3 ray = VIEW_RAY(v_uv);
   float mu = dot(ray, u_sun_direction);
-  float e = elevation_coord(ray.z);
+  float e = aerial_elevation_coord(ray.z);
   if (layer == kLayerSky) {
-    vec3 sky = tone(scattered(textureLod(u_sky, vec2(e, 0.5), 0.0), mu));
+    vec3 sky = aerial_tone(aerial_scattered(textureLod(u_sky, vec2(e, 0.5), 0.0), mu, u_mie_g, u_sun_intensity), u_exposure);
     // The sun's disc (0.53°), limb-darkened a little.
     float disc = smoothstep(0.99996, 0.99999, mu);
     o_colour = vec4(sky + vec3(disc), 1.0);
     return;
   }
   float d = length(OWN(u_position).xyz);
-  vec2 lut = vec2(e, distance_coord(d));
+  vec2 lut = vec2(e, aerial_distance_coord(d, u_max_distance_m));
   vec3 transmittance = textureLod(u_transmittance, lut, 0.0).rgb;
-  vec3 inscatter = tone(scattered(textureLod(u_inscatter, lut, 0.0), mu));
+  vec3 inscatter = aerial_tone(aerial_scattered(textureLod(u_inscatter, lut, 0.0), mu, u_mie_g, u_sun_intensity), u_exposure);
+#endif
 #ifdef SVS_FORWARD_FRAGMENT
   fw_transmittance *= dot(transmittance, vec3(1.0 / 3.0));  // the edges drawn later are hazed as much
 #endif

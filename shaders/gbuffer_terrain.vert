@@ -5,6 +5,10 @@
 // viewer is.
 precision highp float;
 
+#if defined(SVS_AERIAL_PER_VERTEX)
+#include "common/aerial_vertex.glsl"
+#endif
+
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_height_m;
@@ -41,4 +45,7 @@ void main() {
   v_horizon = vec2(dot(a_horizon_0, u_sun_weights_0) + dot(a_horizon_1, u_sun_weights_1),
                    (dot(a_horizon_0, vec4(0.25)) + dot(a_horizon_1, vec4(0.25))) * 0.5);
   gl_Position = u_view_projection * vec4(v_eye_relative, 1.0);
+#if defined(SVS_AERIAL_PER_VERTEX)
+  aerial_per_vertex(v_eye_relative);
+#endif
 }

@@ -9,6 +9,10 @@
 // coincide (terrain/chunk_mesh.h; morph_factor() there is the CPU twin).
 precision highp float;
 
+#if defined(SVS_AERIAL_PER_VERTEX)
+#include "common/aerial_vertex.glsl"
+#endif
+
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_height_m;
@@ -72,4 +76,7 @@ void main() {
   v_horizon = vec2(dot(v_horizon_0, u_sun_weights_0) + dot(v_horizon_1, u_sun_weights_1),
                    (dot(v_horizon_0, vec4(0.25)) + dot(v_horizon_1, vec4(0.25))) * 0.5);
   gl_Position = u_view_projection * vec4(eye_relative, 1.0);
+#if defined(SVS_AERIAL_PER_VERTEX)
+  aerial_per_vertex(eye_relative);
+#endif
 }

@@ -347,6 +347,13 @@ TEST_F(RenderingMethods, ForwardFrameDrawsWhatTheDeferredFrameDraws) {
   RenderSettings no_edges = all;
   no_edges.edges.enabled = false;
   cases.emplace_back("no edges (the colour is copied)", no_edges);
+  // The forward terrain takes the aerial perspective per vertex
+  // (common/aerial_vertex.glsl), the deferred frame per pixel.
+  RenderSettings aerial_only = no_edges;
+  aerial_only.aerial.enabled = true;
+  aerial_only.fog.enabled = false;
+  aerial_only.grid.enabled = false;
+  cases.emplace_back("aerial perspective alone (per vertex against per pixel)", aerial_only);
   for (auto [name, settings] : cases) {
     RenderStats fs, ds;
     settings.frame = FramePath::kForward;

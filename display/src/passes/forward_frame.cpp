@@ -1,5 +1,7 @@
 #include "passes/forward_frame.h"
 
+#include <algorithm>
+
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 
@@ -10,15 +12,36 @@ namespace svs::display {
 
 namespace {
 
-// Builds a program whose fragment stage is generated text.
-Result<gl::Program> build_generated(const char* vertex, const std::string& file, const std::string& text) {
+// Builds a program whose fragment stage is generated text; with defines,
+// the (embedded) vertex stage is compiled with them too.
+Result<gl::Program> build_generated(const char* vertex, const std::string& file, const std::string& text,
+                                    const std::string& vertex_defines = {}) {
   const ShaderLookup embedded = embedded_shader_lookup();
+  std::string vertex_name = vertex, vertex_text;
+  if (!vertex_defines.empty()) {
+    const auto original = embedded(vertex);
+    if (!original) return make_error(ErrorCode::kFormat, std::string("no shader shaders/") + vertex);
+    vertex_text = std::string(*original);
+    const std::size_t line_end = vertex_text.find('\n');  // after #version
+    if (line_end == std::string::npos) return make_error(ErrorCode::kFormat, std::string("shaders/") + vertex + ": empty");
+    vertex_text.insert(line_end + 1, vertex_defines);
+    vertex_name = "forward-" + vertex_name;
+  }
   const ShaderLookup lookup = [&](const std::string& name) -> std::optional<std::string_view> {
     if (name == file) return std::string_view(text);
+    if (!vertex_text.empty() && name == vertex_name) return std::string_view(vertex_text);
     return embedded(name);
   };
-  return gl::build_program(vertex, file, lookup);
+  return gl::build_program(vertex_name, file, lookup);
 }
+
+// The aerial perspective per vertex (common/aerial_vertex.glsl) where the
+// aerial pass runs in the terrain's fragment: both stages get the switch,
+// the fragment the interpolated values.
+constexpr const char* kAerialPerVertex = "#define SVS_AERIAL_PER_VERTEX 1\n";
+constexpr const char* kAerialVaryings =
+    "in vec3 v_aerial_transmittance;  // common/aerial_vertex.glsl\n"
+    "in vec3 v_aerial_inscatter;\n";
 
 std::string file_name(const char* stage, const std::vector<FusedPart>& parts) {
   std::string file = std::string("forward-") + stage;
@@ -127,8 +150,17 @@ Result<GLuint> ForwardFrame::terrain_program(ForwardVariant& v, bool lod, Colour
     const std::size_t at = source->find(uniform);
     if (at == std::string::npos) return make_error(ErrorCode::kFormat, "gbuffer_terrain.frag: no u_scheme uniform");
     source->replace(at, uniform.size(), "const int u_scheme = " + std::to_string(index) + ";");
+    const bool aerial = std::any_of(v.fragment_parts.begin(), v.fragment_parts.end(),
+                                    [](const FusedPart& p) { return p.pass == "aerial"; });
+    if (aerial) {
+      const std::string precision = "precision highp sampler2D;\n";  // the varyings after the default precisions
+      const std::size_t after = source->find(precision);
+      if (after == std::string::npos) return make_error(ErrorCode::kFormat, "forward terrain: no precision line");
+      source->insert(after + precision.size(), kAerialVaryings);
+      source->insert(source->find('\n') + 1, kAerialPerVertex);
+    }
     auto program = build_generated(lod ? "terrain_lod.vert" : "gbuffer_terrain.vert",
-                                   file_name("terrain", v.fragment_parts), *source);
+                                   file_name("terrain", v.fragment_parts), *source, aerial ? kAerialPerVertex : "");
     if (!program) return program.error();
     slot = std::move(*program);
   }
