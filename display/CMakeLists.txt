@@ -24,7 +24,8 @@ add_library(svs_display
   src/atmosphere.cpp
   src/terrain_vertices.cpp
   src/layers/layer_geometry.cpp
-  src/weather_scales.cpp)
+  src/weather_scales.cpp
+  src/declutter_layers.cpp)
 add_library(svs::display ALIAS svs_display)
 target_include_directories(svs_display PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_link_libraries(svs_display

@@ -20,6 +20,7 @@
 #include "svs/datalink/discretes.h"
 #include "svs/datalink/state_store.h"
 #include "svs/display/camera.h"
+#include "svs/display/declutter_layers.h"
 #include "svs/display/degrade.h"
 #include "svs/display/frame_clock.h"
 #include "svs/app/interactive.h"
@@ -84,10 +85,15 @@ Result<display::RenderStats> capture(display::Renderer& renderer, display::Frame
   symbology::PfdState state = pose_pfd_state(camera.pose());
   DisplayState display_state;
   display_state.declutter = declutter;
+  // One frame, no history: the unusual-attitude rule's entry thresholds alone.
+  display_state.unusual_attitude = symbology::UnusualAttitudeDeclutter{}.update(true, state.pitch_deg.value, state.roll_deg.value);
   display_state.below_terrain = below_terrain;
   view.draw_terrain = view.draw_terrain && !below_terrain;
   add_display_state(state, display_state);
   state.terrain_removed = !view.draw_terrain;
+  // The level's 3D layers go as in svs run and svs replay; a frame without
+  // symbology (the gallery's method images) has no declutter.
+  if (font != nullptr) view.settings = display::decluttered(view.settings, state.declutter);
   symbology::Overlay overlay = font != nullptr ? pfd_overlay(camera, state, *font) : symbology::Overlay{};
   view.overlay = &overlay;
   auto stats = render_complete(renderer, view);

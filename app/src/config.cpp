@@ -689,6 +689,8 @@ void add_layer_fields(std::vector<ConfigField>& f) {
                      [tr](auto& c) -> auto& { return tr(c).alert_colour; }));
   f.push_back(number("traffic", "symbol_px", "", 4.0, 100.0, "symbol size at 768 px image height, pixels",
                      [tr](auto& c) -> auto& { return tr(c).symbol_px; }));
+  f.push_back(boolean("traffic", "labels", "", "relative-altitude digits by each symbol (declutter removes them)",
+                      [tr](auto& c) -> auto& { return tr(c).labels; }));
   f.push_back(number("traffic", "range_nm", "", 0.1, 200.0, "no traffic drawn beyond this, NM",
                      [tr](auto& c) -> auto& { return tr(c).range_nm; }));
   f.push_back(number("traffic", "proximate_nm", "", 0.0, 200.0, "proximate (filled) within this...",

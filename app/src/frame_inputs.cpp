@@ -53,7 +53,8 @@ std::optional<display::AircraftPose> pose_from(const datalink::StateSnapshot& sn
 }
 
 void add_display_state(symbology::PfdState& s, const DisplayState& display) {
-  s.declutter = display.declutter;
+  s.declutter = display.unusual_attitude ? symbology::Declutter::kMinimal : display.declutter;
+  s.declutter_auto = display.unusual_attitude;
   s.display_degraded = display.display_degraded;
   s.terrain_unavailable = display.coverage.gap || display.outside_terrain;
   if (display.coverage.gap) {

@@ -11,6 +11,7 @@
 #include "svs/app/layers.h"
 #include "svs/app/nexrad_weather.h"
 #include "svs/core/units.h"
+#include "svs/display/declutter_layers.h"
 #include "svs/symbology/pfd.h"
 
 namespace svs::app {
@@ -61,10 +62,11 @@ FrameLoop::FrameLoop(Scene& scene, const Config& cfg, display::Renderer& rendere
   state_.declutter = cfg.symbology.declutter;
 }
 
-display::FrameView FrameLoop::view(const symbology::Overlay* overlay, bool draw_terrain, bool profile) const {
+display::FrameView FrameLoop::view(const symbology::Overlay* overlay, bool draw_terrain, bool profile,
+                                   symbology::Declutter level) const {
   display::FrameView v;
   v.camera = &camera_;
-  v.settings = policy_.settings();
+  v.settings = display::decluttered(policy_.settings(), level);
   v.settings.profile_passes = profile;
   v.overlay = overlay;
   v.draw_terrain = draw_terrain;
@@ -81,7 +83,7 @@ Status FrameLoop::warm_up(bool with_overlay, bool profiled_too) {
       with_overlay ? pfd_overlay(camera_, pose_pfd_state(camera_.pose()), font_) : symbology::Overlay{};
   for (bool profiled : {false, true}) {
     if (profiled && !profiled_too) break;
-    auto warm = renderer_.render(view(with_overlay ? &overlay : nullptr, true, profiled));
+    auto warm = renderer_.render(view(with_overlay ? &overlay : nullptr, true, profiled, state_.declutter));
     if (!warm) return warm.error();
     tile_failures_ += warm->tile_failures;  // the pager may report them here already
     renderer_.finish();
@@ -166,6 +168,10 @@ Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const 
   FrameOutcome out;
   out.inputs = frame_inputs(snap, state_, cfg_.datalink.heading_alignment_deg);
   const FrameInputs& in = out.inputs;
+  // The unusual-attitude declutter from this frame's attitude (shown from this
+  // frame: add_display_state runs again below).
+  state_.unusual_attitude = unusual_attitude_.update(in.pfd.pitch_deg.good() && in.pfd.roll_deg.good(),
+                                                     in.pfd.pitch_deg.value, in.pfd.roll_deg.value);
   if (options_.layers) {
     traffic_ = in.traffic;
     // The datalink's weather replaces the configured file's once it has some.
@@ -195,7 +201,7 @@ Result<FrameOutcome> FrameLoop::step(const datalink::StateSnapshot& snap, const 
   out.inputs.pfd.terrain_removed = !out.terrain_drawn;
   const symbology::Overlay overlay = pfd_overlay(camera_, in.pfd, font_);
   out.inputs_done = Clock::now();
-  auto stats = renderer_.render(view(&overlay, out.terrain_drawn, frame.profile));
+  auto stats = renderer_.render(view(&overlay, out.terrain_drawn, frame.profile, in.pfd.declutter));
   if (!stats) return stats.error();
   out.submitted = Clock::now();
   renderer_.finish();

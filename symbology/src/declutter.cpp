@@ -1,21 +1,26 @@
 #include "svs/symbology/declutter.h"
 
+#include <cmath>
+
 namespace svs::symbology {
 
-bool shown(Decluttered symbol, Declutter level) {
+bool required(PfdSymbol symbol) {
+  switch (symbol) {
+    case PfdSymbol::kHorizonHeadingMarks:
+    case PfdSymbol::kMinorLadder:
+    case PfdSymbol::kVsScaleLabels:
+    case PfdSymbol::kSpeedTrend:
+    case PfdSymbol::kFpaReference: return false;
+    default: return true;
+  }
+}
+
+bool shown(PfdSymbol symbol, Declutter level) {
+  if (required(symbol)) return true;
   switch (level) {
     case Declutter::kFull: return true;
-    case Declutter::kReduced:
-      switch (symbol) {
-        case Decluttered::kHorizonHeadingMarks:
-        case Decluttered::kMinorLadder:
-        case Decluttered::kBaroSetting:
-        case Decluttered::kArmedModes:
-        case Decluttered::kSelectedValues:
-        case Decluttered::kVsScale: return false;
-        default: return true;
-      }
-    case Declutter::kMinimal: return false;  // every symbol in the list
+    case Declutter::kReduced: return symbol == PfdSymbol::kSpeedTrend || symbol == PfdSymbol::kFpaReference;
+    case Declutter::kMinimal: return false;  // every removable symbol
   }
   return true;
 }
@@ -43,6 +48,30 @@ std::optional<Declutter> parse_declutter(std::string_view name) {
     if (name == to_string(d)) return d;
   }
   return std::nullopt;
+}
+
+const char* declutter_annunciation(Declutter level, bool automatic) {
+  if (automatic) return "DCLTR AUTO";
+  switch (level) {
+    case Declutter::kFull: return "";
+    case Declutter::kReduced: return "DCLTR 1";
+    case Declutter::kMinimal: return "DCLTR 2";
+  }
+  return "";
+}
+
+bool UnusualAttitudeDeclutter::update(bool attitude_valid, double pitch_deg, double roll_deg) {
+  if (!attitude_valid) {
+    active_ = false;
+    return active_;
+  }
+  const double bank = std::abs(roll_deg);
+  if (active_) {
+    active_ = !(pitch_deg < kExitNoseUpDeg && pitch_deg > kExitNoseDownDeg && bank < kExitBankDeg);
+  } else {
+    active_ = pitch_deg > kEnterNoseUpDeg || pitch_deg < kEnterNoseDownDeg || bank > kEnterBankDeg;
+  }
+  return active_;
 }
 
 }  // namespace svs::symbology

@@ -122,7 +122,7 @@ Point conformal(const PfdView& v, const PfdLayout& l, double pitch_deg, double r
           static_cast<float>(l.centre.y + off * ny + along_px * dy)};
 }
 
-bool show(const PfdState& s, Decluttered symbol) { return shown(symbol, s.declutter); }
+bool show(const PfdState& s, PfdSymbol symbol) { return shown(symbol, s.declutter); }
 
 // Blue over brown, split at the conformal horizon, over the whole display:
 // two half-planes as quads reaching past every corner at any roll. The
@@ -153,7 +153,7 @@ void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayo
   c.line(kWhite, 2.0f * u, conformal(v, l, pitch, roll, 0.0, -half_width), conformal(v, l, pitch, roll, 0.0, half_width));
 
   // Horizon heading marks: conformal azimuths every 10°, labelled every 30°.
-  if (s.heading_deg.good() && show(s, Decluttered::kHorizonHeadingMarks)) {
+  if (s.heading_deg.good() && show(s, PfdSymbol::kHorizonHeadingMarks)) {
     const double phi = roll * units::kDeg;
     for (int mark = 0; mark < 360; mark += 10) {
       const double rel = wrap180(mark - s.heading_deg.value);
@@ -172,8 +172,8 @@ void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayo
 
   // Pitch ladder every 5°, labelled every 10°, inside the attitude area.
   const double phi = roll * units::kDeg;
-  for (int a = -90; a <= 90 && show(s, Decluttered::kPitchLadder); a += 5) {
-    if (a == 0 || (a % 10 != 0 && !show(s, Decluttered::kMinorLadder))) continue;
+  for (int a = -90; a <= 90 && show(s, PfdSymbol::kPitchLadder); a += 5) {
+    if (a == 0 || (a % 10 != 0 && !show(s, PfdSymbol::kMinorLadder))) continue;
     const double off = v.pixels_per_radian * std::tan((pitch - a) * units::kDeg);
     if (std::abs(pitch - a) >= 80.0 || std::abs(off) > 200.0 * u) continue;
     const double half = (a % 10 == 0 ? 60.0 : 30.0) * u;
@@ -199,7 +199,7 @@ void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayo
 
   // Roll scale (fixed, ticks at 10, 20, 30, 45, 60°) and the sky pointer that
   // turns with the horizon; the slip indicator rides under it.
-  if (!show(s, Decluttered::kRollScale)) return;
+  if (!show(s, PfdSymbol::kRollScale)) return;
   const float radius = 200.0f * u;
   for (int t : {-60, -45, -30, -20, -10, 10, 20, 30, 45, 60}) {
     const double a = t * units::kDeg;
@@ -216,8 +216,8 @@ void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayo
     return Point{l.centre.x + (radius - out) * sp + along * cp, l.centre.y - (radius - out) * cp + along * sp};
   };
   const Rgba& pointer = std::abs(roll) > 45.0 ? kAmber : kWhite;
-  c.triangle(pointer, rot(0.0f, 2.0f * u), rot(-9.0f * u, 16.0f * u), rot(9.0f * u, 16.0f * u));
-  if (s.sideslip_deg.good()) {
+  if (show(s, PfdSymbol::kSkyPointer)) c.triangle(pointer, rot(0.0f, 2.0f * u), rot(-9.0f * u, 16.0f * u), rot(9.0f * u, 16.0f * u));
+  if (s.sideslip_deg.good() && show(s, PfdSymbol::kSlipIndicator)) {
     const float slip = std::clamp(static_cast<float>(s.sideslip_deg.value) * 5.0f * u, -25.0f * u, 25.0f * u);
     c.polyline(pointer, 2.0f * u, {rot(slip - 11.0f * u, 20.0f * u), rot(slip + 11.0f * u, 20.0f * u), rot(slip + 11.0f * u, 26.0f * u),
                                    rot(slip - 11.0f * u, 26.0f * u), rot(slip - 11.0f * u, 20.0f * u)});
@@ -294,19 +294,19 @@ void draw_speed(Canvas& c, const PfdState& s, const PfdLayout& l) {
   const Box& b = l.speed_tape;
   const double ias = s.ias_kt.value;
   const TapeScale scale{100.0, 10, 20, true};
-  if (show(s, Decluttered::kTapeScales)) draw_vertical_tape(c, b, ias, scale, u, 0.0);
+  if (show(s, PfdSymbol::kTapeScales)) draw_vertical_tape(c, b, ias, scale, u, 0.0);
   const float cy = (b.y0 + b.y1) / 2.0f;
   const double px_per = (b.y1 - b.y0) / scale.span;
-  if (s.ias_trend_kt.good() && std::abs(s.ias_trend_kt.value) >= 1.0 && show(s, Decluttered::kSpeedTrend)) {
+  if (s.ias_trend_kt.good() && std::abs(s.ias_trend_kt.value) >= 1.0 && show(s, PfdSymbol::kSpeedTrend)) {
     const float y = std::clamp(cy - static_cast<float>(s.ias_trend_kt.value * px_per), b.y0, b.y1);
     c.line(kGreen, 3.0f * u, {b.x1 - 4.0f * u, cy}, {b.x1 - 4.0f * u, y});
   }
-  if (s.selected_ias_kt && show(s, Decluttered::kBugs)) {
+  if (s.selected_ias_kt && show(s, PfdSymbol::kSelectedValues)) {
     const float y = std::clamp(cy - static_cast<float>((*s.selected_ias_kt - ias) * px_per), b.y0, b.y1);
     c.polyline(kMagenta, 2.0f * u, {{b.x1, y - 8.0f * u}, {b.x1 + 8.0f * u, y - 8.0f * u}, {b.x1 + 8.0f * u, y + 8.0f * u},
                                     {b.x1, y + 8.0f * u}, {b.x1 + 4.0f * u, y}, {b.x1, y - 8.0f * u}});
   }
-  if (s.selected_ias_kt && show(s, Decluttered::kSelectedValues)) {
+  if (s.selected_ias_kt && show(s, PfdSymbol::kSelectedValues)) {
     c.text(kMagenta, format("%.0f", *s.selected_ias_kt), (b.x0 + b.x1) / 2.0f, b.y0 - 14.0f * u, Anchor::kCentre);
   }
   draw_readout(c, {b.x0 + 4.0f * u, cy - 16.0f * u, b.x1 - 8.0f * u, cy + 16.0f * u}, format("%.0f", std::max(0.0, ias)),
@@ -318,10 +318,10 @@ void draw_altitude(Canvas& c, const PfdState& s, const PfdLayout& l) {
   const Box& b = l.altitude_tape;
   const double alt = s.altitude_ft.value;
   const TapeScale scale{1000.0, 100, 200, false};
-  if (show(s, Decluttered::kTapeScales)) draw_vertical_tape(c, b, alt, scale, u, -2000.0);
+  if (show(s, PfdSymbol::kTapeScales)) draw_vertical_tape(c, b, alt, scale, u, -2000.0);
   const float cy = (b.y0 + b.y1) / 2.0f;
   const double px_per = (b.y1 - b.y0) / scale.span;
-  if (s.selected_altitude_ft && show(s, Decluttered::kBugs)) {
+  if (s.selected_altitude_ft && show(s, PfdSymbol::kSelectedAltitude)) {
     const float y = std::clamp(cy - static_cast<float>((*s.selected_altitude_ft - alt) * px_per), b.y0, b.y1);
     c.polyline(kMagenta, 2.0f * u, {{b.x0, y - 8.0f * u}, {b.x0 - 8.0f * u, y - 8.0f * u}, {b.x0 - 8.0f * u, y + 8.0f * u},
                                     {b.x0, y + 8.0f * u}, {b.x0 - 4.0f * u, y}, {b.x0, y - 8.0f * u}});
@@ -333,7 +333,7 @@ void draw_altitude(Canvas& c, const PfdState& s, const PfdLayout& l) {
 void draw_vs(Canvas& c, const PfdState& s, const PfdLayout& l) {
   const float u = l.unit;
   const Box& b = l.vs_scale;
-  const bool scale = show(s, Decluttered::kVsScale);
+  const bool scale = show(s, PfdSymbol::kVsScaleTicks), labels = show(s, PfdSymbol::kVsScaleLabels);
   if (scale) c.fill(kTapeBackground, b);
   const float cy = (b.y0 + b.y1) / 2.0f, half = (b.y1 - b.y0) / 2.0f - 6.0f * u;
   auto y_of = [&](double fpm) { return cy - static_cast<float>(std::clamp(fpm / 2000.0, -1.0, 1.0)) * half; };
@@ -341,7 +341,7 @@ void draw_vs(Canvas& c, const PfdState& s, const PfdLayout& l) {
     if (!scale) break;
     const float len = (t % 1000 == 0 ? 12.0f : 7.0f) * u;
     c.line(kWhite, 2.0f * u, {b.x0, y_of(t)}, {b.x0 + len, y_of(t)});
-    if (t != 0 && t % 1000 == 0) c.text(kWhite, format("%.0f", std::abs(t) / 1000.0), b.x0 + 22.0f * u, y_of(t), Anchor::kCentre, 0.7f);
+    if (labels && t != 0 && t % 1000 == 0) c.text(kWhite, format("%.0f", std::abs(t) / 1000.0), b.x0 + 22.0f * u, y_of(t), Anchor::kCentre, 0.7f);
   }
   const double vs = s.vs_fpm.value;
   c.line(kGreen, 3.0f * u, {b.x1, cy}, {b.x0 + 2.0f * u, y_of(vs)});
@@ -354,7 +354,7 @@ void draw_vs(Canvas& c, const PfdState& s, const PfdLayout& l) {
 void draw_heading(Canvas& c, const PfdState& s, const PfdLayout& l) {
   const float u = l.unit;
   const Box& b = l.heading_tape;
-  const bool scale = show(s, Decluttered::kTapeScales);
+  const bool scale = show(s, PfdSymbol::kTapeScales);
   if (scale) c.fill(kTapeBackground, b);
   const double hdg = wrap360(s.heading_deg.value);
   const float cx = (b.x0 + b.x1) / 2.0f;
@@ -372,7 +372,7 @@ void draw_heading(Canvas& c, const PfdState& s, const PfdLayout& l) {
       c.text(kWhite, label, x, b.y1 - 24.0f * u, Anchor::kCentre, 0.8f);
     }
   }
-  if (s.selected_heading_deg && show(s, Decluttered::kBugs)) {
+  if (s.selected_heading_deg && show(s, PfdSymbol::kSelectedValues)) {
     const double rel = std::clamp(wrap180(*s.selected_heading_deg - hdg), -30.0, 30.0);
     const float x = cx + static_cast<float>(rel * px_per_deg);
     c.polyline(kMagenta, 2.0f * u, {{x - 8.0f * u, b.y1}, {x - 8.0f * u, b.y1 + 8.0f * u}, {x + 8.0f * u, b.y1 + 8.0f * u},
@@ -441,9 +441,11 @@ void draw_modes(Canvas& c, const PfdState& s, const PfdLayout& l) {
   c.fill(kTapeBackground, b);
   c.line(kWhite, 1.5f * u, {mid, b.y0 + 3.0f * u}, {mid, b.y1 - 3.0f * u});
   const float left = (b.x0 + mid) / 2.0f, right = (mid + b.x1) / 2.0f;
-  if (!s.modes.lateral.empty()) c.text(kGreen, s.modes.lateral, left, active_y, Anchor::kCentre);
-  if (!s.modes.vertical.empty()) c.text(kGreen, s.modes.vertical, right, active_y, Anchor::kCentre);
-  if (show(s, Decluttered::kArmedModes)) {
+  if (show(s, PfdSymbol::kActiveModes)) {
+    if (!s.modes.lateral.empty()) c.text(kGreen, s.modes.lateral, left, active_y, Anchor::kCentre);
+    if (!s.modes.vertical.empty()) c.text(kGreen, s.modes.vertical, right, active_y, Anchor::kCentre);
+  }
+  if (show(s, PfdSymbol::kArmedModes)) {
     if (!s.modes.lateral_armed.empty()) c.text(kWhite, s.modes.lateral_armed, left, armed_y, Anchor::kCentre, 0.8f);
     if (!s.modes.vertical_armed.empty()) c.text(kWhite, s.modes.vertical_armed, right, armed_y, Anchor::kCentre, 0.8f);
   }
@@ -487,6 +489,7 @@ PfdLayout pfd_layout(const PfdView& view) {
   l.marker = {cx + 228.0f * u, cy - 226.0f * u, cx + 292.0f * u, cy - 196.0f * u};
   l.display_flag = {cx - 500.0f * u, 12.0f * u, cx - 340.0f * u, 44.0f * u};
   l.terrain_flag = {cx - 130.0f * u, cy + 80.0f * u, cx + 130.0f * u, cy + 110.0f * u};
+  l.declutter_flag = {cx + 340.0f * u, 12.0f * u, cx + 500.0f * u, 44.0f * u};
   return l;
 }
 
@@ -585,7 +588,7 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
   if (attitude_good(s)) {
     draw_attitude(c, s, view, l);
     if (auto fpm = flight_path_marker(s, view)) draw_fpm(c, *fpm, u);
-    if (auto cue = fpa_reference_cue(s, view); cue && show(s, Decluttered::kFpaReference)) {
+    if (auto cue = fpa_reference_cue(s, view); cue && show(s, PfdSymbol::kFpaReference)) {
       draw_fpa_reference(c, *cue, s.roll_deg.value, u);
     }
     if (auto loc = localizer_diamond(s, view)) {
@@ -610,13 +613,13 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
 
   if (s.altitude_ft.good()) draw_altitude(c, s, l);
   else c.fail_flag(l.altitude_tape, flag_for("ALT", s.altitude_ft.validity));
-  if (s.selected_altitude_ft && show(s, Decluttered::kSelectedValues)) {
+  if (s.selected_altitude_ft && show(s, PfdSymbol::kSelectedAltitude)) {
     c.text(kMagenta, format("%.0f", *s.selected_altitude_ft), (l.altitude_tape.x0 + l.altitude_tape.x1) / 2.0f,
            l.altitude_tape.y0 - 14.0f * u, Anchor::kCentre);
   }
   const float baro_y = l.altitude_tape.y1 + 16.0f * u, baro_x = (l.altitude_tape.x0 + l.altitude_tape.x1) / 2.0f;
   if (!s.baro_hpa.good()) c.text(kAmber, "BARO ----", baro_x, baro_y, Anchor::kCentre, 0.9f);  // a caution: never decluttered
-  else if (show(s, Decluttered::kBaroSetting)) c.text(kCyan, format("%.0f HPA", s.baro_hpa.value), baro_x, baro_y, Anchor::kCentre, 0.9f);
+  else if (show(s, PfdSymbol::kBaroSetting)) c.text(kCyan, format("%.0f HPA", s.baro_hpa.value), baro_x, baro_y, Anchor::kCentre, 0.9f);
 
   if (s.vs_fpm.good()) draw_vs(c, s, l);
   else c.fail_flag(l.vs_scale, flag_for("VS", s.vs_fpm.validity));
@@ -655,6 +658,11 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
             std::clamp(where->y, l.attitude.y0 + 20.0f * u, l.attitude.y1 - 20.0f * u)};
     }
     c.flag(text, kAmber, at.x, at.y);
+  }
+  // The level, when not full: a pilot must see that symbols are missing.
+  if (const std::string level = declutter_annunciation(s.declutter, s.declutter_auto); !level.empty()) {
+    c.text(kWhite, level, (l.declutter_flag.x0 + l.declutter_flag.x1) / 2.0f,
+           (l.declutter_flag.y0 + l.declutter_flag.y1) / 2.0f, Anchor::kCentre, 0.9f);
   }
   if (s.display_degraded) {
     c.flag("DISPLAY", kAmber, (l.display_flag.x0 + l.display_flag.x1) / 2.0f, (l.display_flag.y0 + l.display_flag.y1) / 2.0f);

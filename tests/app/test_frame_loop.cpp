@@ -236,3 +236,32 @@ TEST(FrameLoop, EyeBelowTheTerrainRemovesItAndSaysWhy) {
   EXPECT_TRUE(above->terrain_drawn);
   EXPECT_NEAR(camera.pose().altitude_ft_msl * units::kFeetToMetres, *ground + 300.0, 0.01);
 }
+
+// The unusual-attitude declutter runs where the PFD state is built: the pilot's
+// level, minimal with DCLTR AUTO beyond the G1000's thresholds (held through the
+// hysteresis), the pilot's level again on recovery.
+TEST(FrameLoop, UnusualAttitudeDecluttersToMinimalAndRecoversToTheSelectedLevel) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  auto flight = fly_over_kauai();
+  ASSERT_NE(flight, nullptr) << "headless EGL or the Kauai DEM failed to open";
+  flight->loop.display_state().declutter = symbology::Declutter::kReduced;
+  auto step_at = [&](double pitch_deg, double roll_deg) {
+    const TimePoint now = Clock::now();
+    flight->store.publish_position({22.10, -159.60, 6000.0}, now, now);
+    flight->store.publish_attitude({90.0, pitch_deg, roll_deg}, now, now);
+    return flight->loop.step(flight->store.snapshot(now));
+  };
+  struct Sample {
+    double pitch, roll;
+    bool automatic;
+  };
+  for (const Sample& s : {Sample{-5.0, 0.0, false}, Sample{35.0, 0.0, true}, Sample{28.0, 0.0, true}, Sample{20.0, 0.0, false},
+                          Sample{0.0, 70.0, true}, Sample{0.0, 62.0, true}, Sample{0.0, 30.0, false}}) {
+    auto frame = step_at(s.pitch, s.roll);
+    ASSERT_TRUE(frame.ok()) << frame.error().message;
+    EXPECT_EQ(frame->inputs.pfd.declutter_auto, s.automatic) << s.pitch << " " << s.roll;
+    EXPECT_EQ(frame->inputs.pfd.declutter, s.automatic ? symbology::Declutter::kMinimal : symbology::Declutter::kReduced)
+        << s.pitch << " " << s.roll;
+  }
+  EXPECT_EQ(flight->loop.display_state().declutter, symbology::Declutter::kReduced);  // the selection is untouched
+}

@@ -1,6 +1,6 @@
 # Pure logic: no GL context needed.
 svs_add_test(test_display SOURCES test_frame_clock.cpp test_camera.cpp test_shader_source.cpp test_atmosphere.cpp
-  test_display_health.cpp test_degrade.cpp
+  test_display_health.cpp test_degrade.cpp test_declutter_layers.cpp
   LIBS svs::display svs::shaders LABELS display)
 
 # Real GL through headless EGL (Mesa llvmpipe) and an X11 window (Xvfb).

@@ -171,7 +171,7 @@ TEST(InteractiveWindow, SyntheticKeysToggleAMethodStepDeclutterSaveAndQuit) {
   const display::Image back = frame_when(window, [&](const display::Image& i) { return same(i, start); });
   EXPECT_TRUE(same(back, start)) << "edges on again: " << compare_images(back, start);
 
-  // Declutter two steps (full -> reduced -> minimal): the ladder, roll scale and tape scales go.
+  // Declutter two steps (full -> reduced -> minimal): the grid, heading marks and minor ladder go, DCLTR 2 shows.
   ASSERT_EQ(press("d"), 0);
   ASSERT_EQ(press("d"), 0);
   const display::Image minimal = frame_when(window, [&](const display::Image& i) { return changed_pixels(i, start) > 800; });

@@ -14,6 +14,7 @@
 #include "image_compare.h"
 #include "render_fixture.h"
 #include "svs/core/units.h"
+#include "svs/display/declutter_layers.h"
 #include "svs/display/platform.h"
 #include "svs/symbology/attitude.h"
 #include "svs/symbology/pfd.h"
@@ -114,7 +115,11 @@ class PfdRender : public ::testing::Test {
     PfdState shown = s;
     shown.terrain_removed = !terrain;
     const Overlay overlay = make_pfd_overlay(shown, view, *font_);
-    auto stats = renderer_->render({.camera = &camera, .overlay = &overlay, .draw_terrain = terrain});
+    // The declutter level's 3D layers go as in the frame loop (display::decluttered).
+    auto stats = renderer_->render({.camera = &camera,
+                                    .settings = display::decluttered(display::RenderSettings{}, s.declutter),
+                                    .overlay = &overlay,
+                                    .draw_terrain = terrain});
     EXPECT_TRUE(stats.ok()) << (stats.ok() ? "" : stats.error().message);
     renderer_->finish();
     auto image = renderer_->read_frame();
@@ -414,16 +419,32 @@ TEST_F(PfdRender, DisplayCautionIsAmberInItsBox) {
   EXPECT_GT(count_in(render(with(level_flight(), [](PfdState& s) { s.display_degraded = true; })), b, is_amber), 80);
 }
 
-TEST_F(PfdRender, MinimalDeclutterLeavesNoLadderNumbers) {
+TEST_F(PfdRender, MinimalDeclutterRemovesTheGridAndKeepsTheLadder) {
   SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
   const PfdLayout l = layout();
   // The "10" labels of the pitch ladder, left and right of the boresight, 10° below the horizon (pitch -5).
   const Box labels{l.centre.x - 110.0f * l.unit, l.centre.y + 30.0f * l.unit, l.centre.x + 110.0f * l.unit,
                    l.centre.y + 110.0f * l.unit};
-  const int full = count_in(render(level_flight()), labels, is_white);
-  const int minimal = count_in(render(with(level_flight(), [](PfdState& s) { s.declutter = Declutter::kMinimal; })), labels, is_white);
-  EXPECT_GT(full, 40);
-  EXPECT_LT(minimal, full / 4);
+  const display::Image full = render(level_flight());
+  const display::Image minimal = render(with(level_flight(), [](PfdState& s) { s.declutter = Declutter::kMinimal; }));
+  const int full_labels = count_in(full, labels, is_white), minimal_labels = count_in(minimal, labels, is_white);
+  EXPECT_GT(full_labels, 40);
+  EXPECT_GE(minimal_labels, full_labels * 9 / 10) << "the ladder is required: minimal keeps it";
+  // The grid's lines are in the terrain at full and gone at minimal: the
+  // terrain low left, clear of the symbology, changes.
+  const Box terrain{l.attitude.x0 + 10.0f * l.unit, l.centre.y + 150.0f * l.unit, l.centre.x - 60.0f * l.unit,
+                    static_cast<float>(kHeight) - 10.0f};
+  int changed = 0;
+  for (int y = static_cast<int>(terrain.y0); y < static_cast<int>(terrain.y1); ++y)
+    for (int x = static_cast<int>(terrain.x0); x < static_cast<int>(terrain.x1); ++x) {
+      const std::uint8_t *a = at(full, x, y), *b = at(minimal, x, y);
+      changed += std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) > 30;
+    }
+  EXPECT_GT(changed, 100) << "the grid is still drawn at minimal";
+  const display::RenderSettings s = display::decluttered({}, Declutter::kMinimal);
+  EXPECT_FALSE(s.grid.enabled);
+  EXPECT_FALSE(s.runways.signs);
+  EXPECT_TRUE(s.runways.enabled && s.trajectory.enabled && s.traffic.enabled);
 }
 
 TEST_F(PfdRender, RedChevronsAtLargePitch) {

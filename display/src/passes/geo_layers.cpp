@@ -190,7 +190,7 @@ std::size_t GeoLayers::Impl::draw_symbols(const Camera& camera, const RenderSett
       const layers::TrafficKind kind = layers::traffic_kind(t, nm, s.traffic);
       double x = 0, y = 0;
       if (kind == layers::TrafficKind::kNone || !on_screen(enu, x, y)) continue;
-      layers::add_traffic_symbol(overlay, font_ptr, static_cast<float>(x), static_cast<float>(y),
+      layers::add_traffic_symbol(overlay, s.traffic.labels ? font_ptr : nullptr, static_cast<float>(x), static_cast<float>(y),
                                  static_cast<float>(s.traffic.symbol_px) * scale, kind, t, s.traffic);
       ++symbols;
     }

@@ -25,7 +25,8 @@ std::optional<display::AircraftPose> pose_from(const datalink::StateSnapshot& sn
 
 // What the display knows of itself when a frame starts.
 struct DisplayState {
-  symbology::Declutter declutter = symbology::Declutter::kFull;
+  symbology::Declutter declutter = symbology::Declutter::kFull;  // the pilot's selection
+  bool unusual_attitude = false;      // the unusual-attitude declutter holds: minimal, DCLTR AUTO
   display::TerrainCoverage coverage;  // the previous frame's: a gap shows one frame late
   bool outside_terrain = false;       // the aircraft has left the terrain database (no mesh around it)
   bool below_terrain = false;         // the eye is under the terrain: a position/altitude fault, terrain removed

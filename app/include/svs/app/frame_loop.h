@@ -31,6 +31,7 @@
 #include "svs/display/frame_clock.h"
 #include "svs/display/renderer.h"
 #include "svs/sim/weather_import.h"
+#include "svs/symbology/declutter.h"
 #include "svs/symbology/text.h"
 
 namespace svs::app {
@@ -121,7 +122,9 @@ class FrameLoop {
   static constexpr double kEyeAboveTerrainM = 2.0;
 
  private:
-  display::FrameView view(const symbology::Overlay* overlay, bool draw_terrain, bool profile) const;
+  // level: the declutter level shown, whose 3D layers the view leaves out.
+  display::FrameView view(const symbology::Overlay* overlay, bool draw_terrain, bool profile,
+                          symbology::Declutter level) const;
   void keep_mesh_around_eye();
   // Sets the camera to the pose (place_eye_over_terrain) and the below-terrain state.
   void place_eye(const display::AircraftPose& pose);
@@ -135,6 +138,7 @@ class FrameLoop {
   display::DegradePolicy policy_;
   display::DisplayHealth health_;
   DisplayState state_;
+  symbology::UnusualAttitudeDeclutter unusual_attitude_;
   sim::WeatherProducts weather_;
   // The FIS-B NEXRAD mosaic the weather was last made from, and around where.
   std::shared_ptr<const std::map<std::uint32_t, datalink::NexradBlock>> nexrad_mosaic_;

@@ -170,6 +170,7 @@ struct TrafficSettings {
   Rgb colour{0.30f, 0.95f, 1.0f};       // other and proximate traffic
   Rgb alert_colour{1.0f, 0.70f, 0.0f};  // traffic alert
   double symbol_px = 14.0;
+  bool labels = true;                   // relative-altitude digits by each symbol (declutter removes them)
   double range_nm = 20.0;               // not drawn beyond
   double proximate_nm = 6.0;            // filled diamond within this and proximate_ft
   double proximate_ft = 1200.0;

@@ -78,7 +78,8 @@ struct PfdState {
   // the overlay draws the blue-over-brown attitude background instead, so the
   // sky/ground cue never goes.
   bool terrain_removed = false;
-  Declutter declutter = Declutter::kFull;
+  Declutter declutter = Declutter::kFull;  // the level shown (the unusual-attitude declutter's minimal while it holds)
+  bool declutter_auto = false;             // the unusual-attitude declutter holds: DCLTR AUTO
 };
 
 struct PfdView {
@@ -103,6 +104,7 @@ struct PfdLayout {
   Box marker;            // OM / MM / IM box
   Box display_flag;      // DISPLAY caution
   Box terrain_flag;      // TERRAIN UNAVAILABLE when the gap's position is not known
+  Box declutter_flag;    // DCLTR 1 / 2 / AUTO: top right, mirroring the DISPLAY caution
   float dot_px = 50.0f;  // one dot of LOC/GS deviation
 };
 
