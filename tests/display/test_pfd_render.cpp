@@ -103,18 +103,31 @@ class PfdRender : public ::testing::Test {
     return render_over(*scene, s, pose);
   }
 
+  // The display size and font the renders use: 640x480 unless a test switches
+  // to the 1024x768 design size (use_design_size).
+  void use_design_size() {
+    auto renderer = display::Renderer::create(*platform_, 1024, 768);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    renderer_ = std::move(*renderer);
+    auto font = Font::load(kDefaultFontPath, 18);
+    ASSERT_TRUE(font.ok()) << font.error().message;
+    design_font_ = std::make_unique<Font>(std::move(*font));
+    width_ = 1024;
+    height_ = 768;
+  }
+
   display::Image render_over(const KauaiScene& scene_ref, const PfdState& s, const display::AircraftPose& pose) {
     const KauaiScene* scene = &scene_ref;
     EXPECT_TRUE(renderer_->set_terrain(scene->mesh, *scene->frame, &scene->dem).ok());
     display::Camera camera(*scene->frame, nullptr);
-    camera.set_viewport(kWidth, kHeight);
+    camera.set_viewport(width_, height_);
     camera.set_pose(pose);
-    const PfdView view{kWidth, kHeight, camera.pixels_per_radian()};
+    const PfdView view{width_, height_, camera.pixels_per_radian()};
     // As the frame loop decides: without the terrain, the blue-over-brown background.
     const bool terrain = svs_available(s);
     PfdState shown = s;
     shown.terrain_removed = !terrain;
-    const Overlay overlay = make_pfd_overlay(shown, view, *font_);
+    const Overlay overlay = make_pfd_overlay(shown, view, design_font_ ? *design_font_ : *font_);
     // The declutter level's 3D layers go as in the frame loop (display::decluttered).
     auto stats = renderer_->render({.camera = &camera,
                                     .settings = display::decluttered(display::RenderSettings{}, s.declutter),
@@ -147,6 +160,8 @@ class PfdRender : public ::testing::Test {
   }
 
   static std::unique_ptr<Font> font_;
+  std::unique_ptr<Font> design_font_;
+  int width_ = kWidth, height_ = kHeight;
   std::unique_ptr<display::Platform> platform_;
   std::unique_ptr<display::Renderer> renderer_;
 };
@@ -472,6 +487,28 @@ TEST_F(PfdRender, GoldenDeclutterLevels) {
   expect_golden("declutter_full", render(s));
   expect_golden("declutter_reduced", render(with(s, [](PfdState& st) { st.declutter = Declutter::kReduced; })));
   expect_golden("declutter_minimal", render(with(s, [](PfdState& st) { st.declutter = Declutter::kMinimal; })));
+}
+
+// The unusual-attitude declutter at the 1024x768 design size: nose 35° up,
+// minimal with DCLTR AUTO at the top right, every required element still there
+// (ladder with its chevrons, roll scale, slip, tapes, baro, selected values, modes).
+TEST_F(PfdRender, GoldenUnusualAttitudeDeclutterAt1024x768) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  use_design_size();
+  auto pose = kauai_pose();
+  pose.pitch_deg = 35.0;
+  const PfdState s = with(level_flight(), [](PfdState& st) {
+    st.pitch_deg = valid(35.0);
+    st.modes = {"HDG", "ALT", "LOC", "G/S"};
+    UnusualAttitudeDeclutter unusual;  // as the frame loop runs it over the pilot's full level
+    st.declutter_auto = unusual.update(true, st.pitch_deg.value, st.roll_deg.value);
+    st.declutter = unusual.level(Declutter::kFull);
+  });
+  ASSERT_TRUE(s.declutter_auto);
+  const display::Image image = render(s, pose);
+  const PfdLayout l = pfd_layout({1024, 768, 800.0});
+  EXPECT_GT(count_in(image, l.declutter_flag, is_white), 40);  // DCLTR AUTO
+  expect_golden("declutter_auto_1024x768", image);
 }
 
 TEST_F(PfdRender, GoldenDisplayCaution) {
