@@ -12,7 +12,8 @@
 //      the deferred G-buffer's 40 and its read-back;
 //   2. sky and sea: the same passes with the sky's or the sea's values, only
 //      where no terrain was drawn (far-plane triangles under the depth test),
-//      each discarding the other's pixels first (common/sea.glsl);
+//      each scissored to its box on screen (split_sea_and_sky, sea_surface.h)
+//      and discarding the other's pixels inside it (common/sea.glsl);
 //   3. after: the passes that read around their pixel (edges) in one
 //      full-screen pass over the two targets, into the scene target;
 //   4. layers and weather volumes into the scene target, then the upscale to
