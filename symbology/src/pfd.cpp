@@ -385,6 +385,81 @@ void draw_heading(Canvas& c, const PfdState& s, const PfdLayout& l) {
   c.text(kWhite, readout, cx, (box.y0 + box.y1) / 2.0f, Anchor::kCentre);
 }
 
+Point hsi_point_at(const PfdLayout& l, double relative_deg, float r) {
+  const double a = relative_deg * units::kDeg;
+  return {l.hsi_centre.x + r * static_cast<float>(std::sin(a)), l.hsi_centre.y - r * static_cast<float>(std::cos(a))};
+}
+
+// The HSI (heading up): a dark disc, ticks every 5°, labels every 30°, a
+// lubber triangle at the top; the selected heading bug (magenta, guidance),
+// the ground track (a green diamond: the flight path's colour, like the FPM),
+// the course pointer and CDI (magenta) and the aircraft at the centre.
+void draw_hsi(Canvas& c, const PfdState& s, const PfdLayout& l) {
+  const float u = l.unit, r = l.hsi_radius_px;
+  const Point o = l.hsi_centre;
+  const double hdg = wrap360(s.heading_deg.value);
+  constexpr int kSides = 72;
+  for (int i = 0; i < kSides; ++i) {
+    const Point a = hsi_point_at(l, 360.0 * i / kSides, r), b = hsi_point_at(l, 360.0 * (i + 1) / kSides, r);
+    c.triangle(kTapeBackground, o, a, b);
+    c.line(kWhite, 1.5f * u, a, b);
+  }
+  for (int d = 0; d < 360; d += 5) {
+    const double rel = d - hdg;
+    const bool ten = d % 10 == 0;
+    c.line(kWhite, 1.5f * u, hsi_point_at(l, rel, r), hsi_point_at(l, rel, r - (ten ? 10.0f : 6.0f) * u));
+    if (d % 30 == 0) {
+      static constexpr const char* kCardinal[] = {"N", "E", "S", "W"};
+      const std::string label = d % 90 == 0 ? kCardinal[d / 90] : format("%.0f", d / 10.0);
+      const Point p = hsi_point_at(l, rel, r - 22.0f * u);
+      c.text(kWhite, label, p.x, p.y, Anchor::kCentre, 0.75f);
+    }
+  }
+  const Point top = hsi_point_at(l, 0.0, r);
+  c.triangle(kWhite, {top.x - 6.0f * u, top.y - 10.0f * u}, {top.x + 6.0f * u, top.y - 10.0f * u}, {top.x, top.y});
+  if (s.selected_heading_deg && show(s, PfdSymbol::kSelectedValues)) {
+    const double rel = *s.selected_heading_deg - hdg;
+    const Point a = hsi_point_at(l, rel - 4.0, r), b = hsi_point_at(l, rel + 4.0, r);
+    const Point a2 = hsi_point_at(l, rel - 4.0, r + 6.0f * u), b2 = hsi_point_at(l, rel + 4.0, r + 6.0f * u);
+    const Point notch = hsi_point_at(l, rel, r + 2.0f * u);
+    c.polyline(kMagenta, 2.0f * u, {a, a2, b2, b, notch, a});
+  }
+  if (s.track_deg.good() && s.ground_speed_kt.good() && s.ground_speed_kt.value >= kFpmMinGroundSpeedKt) {
+    const double rel = s.track_deg.value - hdg;
+    const Point in = hsi_point_at(l, rel, r - 12.0f * u), out = hsi_point_at(l, rel, r + 4.0f * u);
+    const Point left = hsi_point_at(l, rel - 3.5, r - 4.0f * u), right = hsi_point_at(l, rel + 3.5, r - 4.0f * u);
+    c.polyline(kGreen, 2.0f * u, {in, left, out, right, in});
+  }
+  if (s.selected_course_deg) {
+    // Course pointer: head and tail through the centre; the CDI bar between
+    // them, moved across the course by the deviation, and its dots.
+    const double rel = *s.selected_course_deg - hdg;
+    const double a = rel * units::kDeg;
+    const Point along{static_cast<float>(std::sin(a)), static_cast<float>(-std::cos(a))};
+    const Point across{-along.y, along.x};  // to the right of the course
+    const float dot = 0.22f * r, half = 0.32f * r;
+    const auto at = [&](float s_along, float s_across) {
+      return Point{o.x + along.x * s_along + across.x * s_across, o.y + along.y * s_along + across.y * s_across};
+    };
+    c.line(kMagenta, 3.0f * u, at(half + 4.0f * u, 0.0f), at(r - 14.0f * u, 0.0f));
+    c.triangle(kMagenta, at(r - 6.0f * u, 0.0f), at(r - 18.0f * u, -6.0f * u), at(r - 18.0f * u, 6.0f * u));
+    c.line(kMagenta, 3.0f * u, at(-r + 14.0f * u, 0.0f), at(-half - 4.0f * u, 0.0f));
+    for (int k : {-2, -1, 1, 2}) {
+      const Point d = at(0.0f, static_cast<float>(k) * dot);
+      c.outline(kWhite, 1.5f * u, {d.x - 2.5f * u, d.y - 2.5f * u, d.x + 2.5f * u, d.y + 2.5f * u});
+    }
+    if (s.localizer_dots) {
+      const double dots = std::clamp(*s.localizer_dots, -kDeviationLimitDots, kDeviationLimitDots);
+      const float off = static_cast<float>(dots) * dot;
+      c.line(kMagenta, 3.0f * u, at(-half, off), at(half, off));
+    }
+  }
+  // The aircraft, nose up, at the centre.
+  c.line(kWhite, 2.0f * u, {o.x, o.y - 10.0f * u}, {o.x, o.y + 9.0f * u});
+  c.line(kWhite, 2.0f * u, {o.x - 9.0f * u, o.y - 1.0f * u}, {o.x + 9.0f * u, o.y - 1.0f * u});
+  c.line(kWhite, 2.0f * u, {o.x - 4.0f * u, o.y + 8.0f * u}, {o.x + 4.0f * u, o.y + 8.0f * u});
+}
+
 // Two magenta bars either side of the FPM's column at the selected flight-path
 // angle: flying the FPM between them holds that angle.
 void draw_fpa_reference(Canvas& c, Point p, double roll_deg, float u) {
@@ -481,7 +556,8 @@ PfdLayout pfd_layout(const PfdView& view) {
   l.vs_scale = {cx + 428.0f * u, cy - 150.0f * u, cx + 478.0f * u, cy + 150.0f * u};
   l.attitude = {cx - 310.0f * u, cy - 230.0f * u, cx + 300.0f * u, cy + 230.0f * u};
   l.radar_altitude = {cx - 50.0f * u, cy + 135.0f * u, cx + 50.0f * u, cy + 165.0f * u};
-  l.svs_flag = {cx - 110.0f * u, cy + 250.0f * u, cx + 110.0f * u, cy + 280.0f * u};
+  // Left of the HSI, under the speed tape's column: the rose holds the centre below the attitude.
+  l.svs_flag = {cx - 310.0f * u, h - 100.0f * u, cx - 100.0f * u, h - 70.0f * u};
   l.modes = {cx - 200.0f * u, 64.0f * u, cx + 200.0f * u, 106.0f * u};
   l.dot_px = 50.0f * u;
   l.localizer_scale = {cx - 130.0f * u, cy + 192.0f * u, cx + 130.0f * u, cy + 216.0f * u};
@@ -490,6 +566,10 @@ PfdLayout pfd_layout(const PfdView& view) {
   l.display_flag = {cx - 500.0f * u, 12.0f * u, cx - 340.0f * u, 44.0f * u};
   l.terrain_flag = {cx - 130.0f * u, cy + 80.0f * u, cx + 130.0f * u, cy + 110.0f * u};
   l.declutter_flag = {cx + 340.0f * u, 12.0f * u, cx + 500.0f * u, 44.0f * u};
+  l.hsi_radius_px = 76.0f * u;
+  l.hsi_centre = {cx, h - 78.0f * u};  // its lubber clear of the localizer scale above
+  l.hsi = {cx - l.hsi_radius_px, l.hsi_centre.y - l.hsi_radius_px - 10.0f * u, cx + l.hsi_radius_px,
+           l.hsi_centre.y + l.hsi_radius_px};
   return l;
 }
 
@@ -548,6 +628,18 @@ std::optional<Point> diamond(const std::optional<double>& dots, const PfdState& 
 }
 }  // namespace
 
+Point hsi_point(const PfdLayout& layout, double heading_now_deg, double bearing_deg, float radius_px) {
+  return hsi_point_at(layout, bearing_deg - heading_now_deg, radius_px);
+}
+
+std::optional<Point> hsi_cdi_centre(const PfdState& s, const PfdView& view) {
+  if (!s.selected_course_deg || !s.localizer_dots || !s.heading_deg.good()) return std::nullopt;
+  const PfdLayout l = pfd_layout(view);
+  const double a = (*s.selected_course_deg - s.heading_deg.value) * units::kDeg;
+  const double off = std::clamp(*s.localizer_dots, -kDeviationLimitDots, kDeviationLimitDots) * 0.22 * l.hsi_radius_px;
+  return Point{l.hsi_centre.x + static_cast<float>(std::cos(a) * off), l.hsi_centre.y + static_cast<float>(std::sin(a) * off)};
+}
+
 std::optional<Point> localizer_diamond(const PfdState& s, const PfdView& view) {
   return diamond(s.localizer_dots, s, view, true);
 }
@@ -605,8 +697,13 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
     c.fail_flag(l.attitude, flag_for("ATT", attitude_validity(s)));
   }
 
-  if (s.heading_deg.good()) draw_heading(c, s, l);
-  else c.fail_flag(l.heading_tape, flag_for("HDG", s.heading_deg.validity));
+  if (s.heading_deg.good()) {
+    draw_heading(c, s, l);
+    draw_hsi(c, s, l);
+  } else {
+    c.fail_flag(l.heading_tape, flag_for("HDG", s.heading_deg.validity));
+    c.fail_flag(l.hsi, flag_for("HDG", s.heading_deg.validity));
+  }
 
   if (s.ias_kt.good()) draw_speed(c, s, l);
   else c.fail_flag(l.speed_tape, flag_for("IAS", s.ias_kt.validity));
@@ -643,9 +740,9 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
   if (s.marker != MarkerBeacon::kNone) draw_marker(c, s.marker, l.marker);
 
   if (!svs_available(s)) {
-    const float y = (l.svs_flag.y0 + l.svs_flag.y1) / 2.0f;
-    c.flag("SVS UNAVAILABLE", kAmber, l.centre.x, y);
-    if (s.below_terrain) c.flag("BELOW TERRAIN", kAmber, l.centre.x, y + 34.0f * u, 0.9f);  // why
+    const float x = (l.svs_flag.x0 + l.svs_flag.x1) / 2.0f, y = (l.svs_flag.y0 + l.svs_flag.y1) / 2.0f;
+    c.flag("SVS UNAVAILABLE", kAmber, x, y);
+    if (s.below_terrain) c.flag("BELOW TERRAIN", kAmber, x, y + 34.0f * u, 0.9f);  // why
   } else if (s.terrain_unavailable || s.terrain_partial) {
     // Where the database has the gap (or the view its part beyond the
     // terrain), kept inside the attitude area clear of the tapes.

@@ -331,6 +331,7 @@ PfdState steep_final() {
     s.selected_ias_kt = 95.0;
     s.selected_heading_deg = 90.0;
     s.fpa_reference_deg = -5.5;
+    s.selected_course_deg = 95.0;
     s.localizer_dots = 0.6;
     s.glideslope_dots = -0.9;
     s.marker = MarkerBeacon::kOuter;
@@ -373,6 +374,13 @@ TEST_F(PfdRender, GoldenSteepDescentOnFinalWithDeviationScales) {
   EXPECT_GT(count_in(image, {gs->x - 4, gs->y - 4, gs->x + 5, gs->y + 5}, is_magenta), 30);
   EXPECT_GT(count_in(image, l.marker, [](const std::uint8_t* p) { return p[2] > 200 && p[1] > 170 && p[0] < 120; }), 20);  // cyan OM
   EXPECT_GT(count_in(image, l.modes, is_green), 40);  // LOC  G/S
+  // The HSI's CDI bar, right of the rose's centre (course right: fly right), magenta.
+  const auto cdi = hsi_cdi_centre(s, {kWidth, kHeight, 500.0});
+  ASSERT_TRUE(cdi);
+  EXPECT_GT(cdi->x, l.hsi_centre.x + 5.0f);
+  EXPECT_GT(count_in(image, {cdi->x - 3, cdi->y - 8, cdi->x + 4, cdi->y + 9}, is_magenta), 10);
+  // The course pointer stops short of the centre: the bar alone shows the deviation there.
+  EXPECT_EQ(count_in(image, {l.hsi_centre.x - 3, l.hsi_centre.y - 3, l.hsi_centre.x + 4, l.hsi_centre.y + 4}, is_magenta), 0);
   expect_golden("steep_final", image);
 }
 

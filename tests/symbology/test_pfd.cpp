@@ -418,3 +418,56 @@ TEST(PfdLayoutAdditions, NewBoxesOnScreenAndClearOfTheTapes) {
     }
   }
 }
+
+TEST(PfdHsi, TheRoseIsHeadingUpAndItsBoxClearOfEveryOtherInstrument) {
+  auto overlaps = [](const Box& a, const Box& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; };
+  for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1024, 768}, std::pair{1920, 1080}}) {
+    const PfdLayout l = pfd_layout({w, h, 800.0});
+    const float r = l.hsi_radius_px;
+    // The heading flown at the top, a bearing 90° right of it at the right.
+    const Point top = hsi_point(l, 90.0, 90.0, r), right = hsi_point(l, 90.0, 180.0, r), left = hsi_point(l, 350.0, 260.0, r);
+    EXPECT_NEAR(top.x, l.hsi_centre.x, 1e-3f);
+    EXPECT_NEAR(top.y, l.hsi_centre.y - r, 1e-3f);
+    EXPECT_NEAR(right.x, l.hsi_centre.x + r, 1e-3f);
+    EXPECT_NEAR(right.y, l.hsi_centre.y, 1e-3f);
+    EXPECT_NEAR(left.x, l.hsi_centre.x - r, 1e-3f);  // 260 is 90° left of 350 across north
+    EXPECT_GE(l.hsi.y0, 0.0f);
+    EXPECT_LE(l.hsi.y1, static_cast<float>(h));
+    for (const Box& b : {l.heading_tape, l.speed_tape, l.altitude_tape, l.vs_scale, l.radar_altitude, l.svs_flag, l.modes,
+                         l.localizer_scale, l.glideslope_scale, l.marker, l.display_flag, l.terrain_flag, l.declutter_flag}) {
+      EXPECT_FALSE(overlaps(l.hsi, b)) << w << "x" << h;
+    }
+  }
+}
+
+TEST(PfdHsi, CdiBarMovesAcrossTheCourseByTheDeviationAndPegs) {
+  PfdState s = level_flight();
+  EXPECT_FALSE(hsi_cdi_centre(s, view()).has_value());  // no course selected
+  s.selected_course_deg = 90.0;                          // the course flown: up the rose
+  EXPECT_FALSE(hsi_cdi_centre(s, view()).has_value());  // no deviation outside an approach
+  const PfdLayout l = pfd_layout(view());
+  const float dot = 0.22f * l.hsi_radius_px;
+  s.localizer_dots = 1.0;  // course to the right: the bar right of the aircraft
+  auto bar = hsi_cdi_centre(s, view());
+  ASSERT_TRUE(bar);
+  EXPECT_NEAR(bar->x, l.hsi_centre.x + dot, 1e-3f);
+  EXPECT_NEAR(bar->y, l.hsi_centre.y, 1e-3f);
+  s.localizer_dots = -7.0;  // pegged at the scale's end
+  bar = hsi_cdi_centre(s, view());
+  EXPECT_NEAR(bar->x, l.hsi_centre.x - static_cast<float>(kDeviationLimitDots) * dot, 1e-3f);
+  s.selected_course_deg = 180.0;  // course 90° right of the heading: across it is down the rose
+  s.localizer_dots = 1.0;
+  bar = hsi_cdi_centre(s, view());
+  EXPECT_NEAR(bar->x, l.hsi_centre.x, 1e-3f);
+  EXPECT_NEAR(bar->y, l.hsi_centre.y + dot, 1e-3f);
+}
+
+TEST(PfdHsi, HeadingFailureCrossesTheRoseAndTheTape) {
+  PfdState s = level_flight();
+  const PfdLayout l = pfd_layout(view());
+  EXPECT_FALSE(red_cross_over(make_pfd_overlay(s, view(), font()), l.hsi));
+  s.heading_deg.validity = Validity::kFailed;
+  const Overlay o = make_pfd_overlay(s, view(), font());
+  EXPECT_TRUE(red_cross_over(o, l.hsi));
+  EXPECT_TRUE(red_cross_over(o, l.heading_tape));
+}

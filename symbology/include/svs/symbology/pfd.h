@@ -54,6 +54,9 @@ struct PfdState {
   Validity position = Validity::kFailed;  // GPS position; lost -> SVS UNAVAILABLE
   std::optional<double> selected_altitude_ft, selected_heading_deg, selected_ias_kt;
   std::optional<double> fpa_reference_deg;  // selected flight-path angle: cue beside the FPM
+  // Selected course (true, degrees): the HSI's course pointer, with the CDI
+  // deflected by localizer_dots when an approach is flown.
+  std::optional<double> selected_course_deg;
 
   // Approach: deviations in dots, present only while an approach is flown.
   // Localizer positive = the course is right of the aircraft (fly right);
@@ -105,6 +108,11 @@ struct PfdLayout {
   Box display_flag;      // DISPLAY caution
   Box terrain_flag;      // TERRAIN UNAVAILABLE when the gap's position is not known
   Box declutter_flag;    // DCLTR 1 / 2 / AUTO: top right, mirroring the DISPLAY caution
+  // The HSI: a heading-up compass rose below the attitude (the basic T's
+  // heading instrument), its centre and radius; hsi is its bounding box.
+  Point hsi_centre;
+  float hsi_radius_px = 76.0f;
+  Box hsi;
   float dot_px = 50.0f;  // one dot of LOC/GS deviation
 };
 
@@ -131,6 +139,16 @@ std::optional<Point> fpa_reference_cue(const PfdState& state, const PfdView& vie
 // without attitude. Clamped to kDeviationLimitDots (drawn hollow beyond 2 dots).
 std::optional<Point> localizer_diamond(const PfdState& state, const PfdView& view);
 std::optional<Point> glideslope_diamond(const PfdState& state, const PfdView& view);
+
+// The HSI's rose: where a heading (true, degrees) sits on the ring of radius
+// r around the rose's centre, the current heading at the top (heading up).
+Point hsi_point(const PfdLayout& layout, double heading_now_deg, double bearing_deg, float radius_px);
+
+// The CDI bar's centre: from the rose's centre across the course by the
+// localizer deviation (positive = course to the right: the bar is right of
+// the aircraft symbol when flying a course up the display), clamped to
+// kDeviationLimitDots; nothing without a selected course and an approach.
+std::optional<Point> hsi_cdi_centre(const PfdState& state, const PfdView& view);
 
 // Red chevrons on the pitch ladder at unusual pitch (|pitch| > kChevronPitchDeg),
 // each pointing at the horizon: apex towards it, arms away.
