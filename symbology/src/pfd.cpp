@@ -18,6 +18,7 @@ constexpr Rgba kCyan{0.2f, 0.9f, 1.0f, 1.0f};
 constexpr Rgba kAmber{1.0f, 0.75f, 0.0f, 1.0f};
 constexpr Rgba kRed{1.0f, 0.1f, 0.1f, 1.0f};
 constexpr Rgba kAircraft{1.0f, 0.85f, 0.1f, 1.0f};
+constexpr Rgba kGhostGreen{0.2f, 1.0f, 0.3f, 0.45f};  // the FPM pinned at the attitude area's edge
 constexpr Rgba kTapeBackground{0.05f, 0.05f, 0.08f, 0.55f};
 constexpr Rgba kReadoutBackground{0.0f, 0.0f, 0.0f, 1.0f};
 // The attitude background without the synthetic terrain (a conventional PFD's).
@@ -124,6 +125,38 @@ Point conformal(const PfdView& v, const PfdLayout& l, double pitch_deg, double r
 
 bool show(const PfdState& s, PfdSymbol symbol) { return shown(symbol, s.declutter); }
 
+// The parts of segment s outside every box (each box removes the interval of
+// the segment's parameter inside it).
+std::vector<Segment> outside_boxes(const Segment& s, std::initializer_list<Box> boxes) {
+  std::vector<std::pair<float, float>> cut;
+  const float dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
+  for (const Box& b : boxes) {
+    float t0 = 0.0f, t1 = 1.0f;
+    bool inside = true;
+    for (const auto& [p, q] : {std::pair{-dx, s.a.x - b.x0}, std::pair{dx, b.x1 - s.a.x}, std::pair{-dy, s.a.y - b.y0},
+                               std::pair{dy, b.y1 - s.a.y}}) {
+      if (p == 0.0f) {
+        if (q < 0.0f) inside = false;
+        continue;
+      }
+      const float t = q / p;
+      if (p < 0.0f) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+    }
+    if (inside && t0 < t1) cut.emplace_back(t0, t1);
+  }
+  std::sort(cut.begin(), cut.end());
+  std::vector<Segment> out;
+  float from = 0.0f;
+  const auto at = [&](float t) { return Point{s.a.x + t * dx, s.a.y + t * dy}; };
+  for (const auto& [t0, t1] : cut) {
+    if (t0 > from) out.push_back({at(from), at(t0)});
+    from = std::max(from, t1);
+  }
+  if (from < 1.0f) out.push_back({at(from), at(1.0f)});
+  return out;
+}
+
 // Blue over brown, split at the conformal horizon, over the whole display:
 // two half-planes as quads reaching past every corner at any roll. The
 // horizon's offset is clamped so that near ±90° pitch one colour fills the view.
@@ -150,22 +183,41 @@ void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayo
   const float u = l.unit;
   const double pitch = s.pitch_deg.value, roll = s.roll_deg.value;
   const double half_width = (l.attitude.x1 - l.attitude.x0) / 2.0;
-  c.line(kWhite, 2.0f * u, conformal(v, l, pitch, roll, 0.0, -half_width), conformal(v, l, pitch, roll, 0.0, half_width));
+  // The zero-pitch line across the whole display at any roll (the usual
+  // practice), broken where the tapes are: lines draw above fills, and a line
+  // through the digits would hide them.
+  const double half_diagonal = std::hypot(v.width_px, v.height_px) / 2.0;
+  for (const Segment& seg : outside_boxes({conformal(v, l, pitch, roll, 0.0, -half_diagonal),
+                                           conformal(v, l, pitch, roll, 0.0, half_diagonal)},
+                                          {l.speed_tape, l.altitude_tape, l.vs_scale})) {
+    c.line(kWhite, 2.0f * u, seg.a, seg.b);
+  }
 
-  // Horizon heading marks: conformal azimuths every 10°, labelled every 30°.
+  // Horizon heading marks: conformal azimuths every 10°, labelled every 30°;
+  // no label on the aircraft symbol or the flight path marker.
+  const Box keep_clear = [&] {
+    Box b{l.centre.x - 105.0f * u, l.centre.y - 22.0f * u, l.centre.x + 105.0f * u, l.centre.y + 22.0f * u};
+    if (auto fpm = flight_path_marker(s, v)) {
+      b = {std::min(b.x0, fpm->x - 40.0f * u), std::min(b.y0, fpm->y - 26.0f * u), std::max(b.x1, fpm->x + 40.0f * u),
+           std::max(b.y1, fpm->y + 22.0f * u)};
+    }
+    return b;
+  }();
   if (s.heading_deg.good() && show(s, PfdSymbol::kHorizonHeadingMarks)) {
     const double phi = roll * units::kDeg;
     for (int mark = 0; mark < 360; mark += 10) {
       const double rel = wrap180(mark - s.heading_deg.value);
       if (std::abs(rel) > 50.0) continue;
-      const double along = v.pixels_per_radian * std::tan(rel * units::kDeg);
+      // A point on the horizon at azimuth rel lies K tan(rel) / cos(pitch) along it.
+      const double along = v.pixels_per_radian * std::tan(rel * units::kDeg) / std::cos(pitch * units::kDeg);
       if (std::abs(along) > half_width - 10.0 * u) continue;
       const Point base = conformal(v, l, pitch, roll, 0.0, along);
       const float len = (mark % 30 == 0 ? 10.0f : 6.0f) * u;
       const Point tip{base.x - len * static_cast<float>(std::sin(phi)), base.y - len * static_cast<float>(std::cos(phi))};
       c.line(kWhite, 1.5f * u, base, tip);
-      if (mark % 30 == 0) {
-        c.text(kWhite, format("%02.0f", mark / 10.0), tip.x, tip.y - 9.0f * u, Anchor::kCentre, 0.7f);
+      const Point label{tip.x, tip.y - 9.0f * u};
+      if (mark % 30 == 0 && !keep_clear.contains(label)) {
+        c.text(kWhite, format("%02.0f", mark / 10.0), label.x, label.y, Anchor::kCentre, 0.7f);
       }
     }
   }
@@ -232,17 +284,17 @@ void draw_aircraft_symbol(Canvas& c, const PfdLayout& l) {
   c.line(kAircraft, 3.0f * u, {cx - 3.0f * u, cy}, {cx + 3.0f * u, cy});
 }
 
-void draw_fpm(Canvas& c, Point p, float u) {
+void draw_fpm(Canvas& c, Point p, float u, const Rgba& colour) {
   const float r = 8.0f * u;
   constexpr int kSides = 16;
   for (int i = 0; i < kSides; ++i) {
     const double a0 = 2.0 * std::numbers::pi * i / kSides, a1 = 2.0 * std::numbers::pi * (i + 1) / kSides;
-    c.line(kGreen, 2.0f * u, {p.x + r * static_cast<float>(std::cos(a0)), p.y + r * static_cast<float>(std::sin(a0))},
+    c.line(colour, 2.0f * u, {p.x + r * static_cast<float>(std::cos(a0)), p.y + r * static_cast<float>(std::sin(a0))},
            {p.x + r * static_cast<float>(std::cos(a1)), p.y + r * static_cast<float>(std::sin(a1))});
   }
-  c.line(kGreen, 2.0f * u, {p.x - r - 16.0f * u, p.y}, {p.x - r, p.y});
-  c.line(kGreen, 2.0f * u, {p.x + r, p.y}, {p.x + r + 16.0f * u, p.y});
-  c.line(kGreen, 2.0f * u, {p.x, p.y - r}, {p.x, p.y - r - 10.0f * u});
+  c.line(colour, 2.0f * u, {p.x - r - 16.0f * u, p.y}, {p.x - r, p.y});
+  c.line(colour, 2.0f * u, {p.x + r, p.y}, {p.x + r + 16.0f * u, p.y});
+  c.line(colour, 2.0f * u, {p.x, p.y - r}, {p.x, p.y - r - 10.0f * u});
 }
 
 // A vertical moving tape: value at the box centre, ticks every minor, labels every major.
@@ -598,9 +650,31 @@ std::optional<Point> flight_path_marker(const PfdState& s, const PfdView& view) 
   const double drift = wrap180(s.track_deg.value - s.heading_deg.value);
   const double along = view.pixels_per_radian * std::tan(std::clamp(drift, -30.0, 30.0) * units::kDeg);
   const Point p = conformal(view, l, s.pitch_deg.value, s.roll_deg.value, s.fpa_deg.value, along);
-  // Off the attitude area it would mislead; it is not drawn there.
+  // Off the attitude area it would mislead; it is not drawn there (it is pinned at the edge instead).
   if (!l.attitude.contains(p)) return std::nullopt;
   return p;
+}
+
+std::optional<Point> pinned_flight_path_marker(const PfdState& s, const PfdView& view) {
+  if (!attitude_good(s) || !s.heading_deg.good() || !s.ground_speed_kt.good() || !s.track_deg.good() ||
+      !s.fpa_deg.good() || s.ground_speed_kt.value < kFpmMinGroundSpeedKt || flight_path_marker(s, view)) {
+    return std::nullopt;
+  }
+  const PfdLayout l = pfd_layout(view);
+  const double drift = wrap180(s.track_deg.value - s.heading_deg.value);
+  const double along = view.pixels_per_radian * std::tan(std::clamp(drift, -30.0, 30.0) * units::kDeg);
+  // The flight path's elevation relative to the pitch, within ±80° so the tangent stays finite.
+  const double fpa = std::clamp(s.fpa_deg.value, s.pitch_deg.value - 80.0, s.pitch_deg.value + 80.0);
+  const Point p = conformal(view, l, s.pitch_deg.value, s.roll_deg.value, fpa, along);
+  // Along the line from the boresight towards it, to the attitude area's edge less the symbol's size.
+  const float inset = 30.0f * l.unit;
+  const float dx = p.x - l.centre.x, dy = p.y - l.centre.y;
+  float t = 1.0f;
+  if (dx > 0.0f) t = std::min(t, (l.attitude.x1 - inset - l.centre.x) / dx);
+  if (dx < 0.0f) t = std::min(t, (l.attitude.x0 + inset - l.centre.x) / dx);
+  if (dy > 0.0f) t = std::min(t, (l.attitude.y1 - inset - l.centre.y) / dy);
+  if (dy < 0.0f) t = std::min(t, (l.attitude.y0 + inset - l.centre.y) / dy);
+  return Point{l.centre.x + t * dx, l.centre.y + t * dy};
 }
 
 std::optional<Point> fpa_reference_cue(const PfdState& s, const PfdView& view) {
@@ -679,7 +753,9 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
   if (attitude_good(s) && s.terrain_removed) draw_reversion_background(c, s, view, l);  // first: under everything
   if (attitude_good(s)) {
     draw_attitude(c, s, view, l);
-    if (auto fpm = flight_path_marker(s, view)) draw_fpm(c, *fpm, u);
+    if (auto fpm = flight_path_marker(s, view)) draw_fpm(c, *fpm, u, kGreen);
+    // Beyond the attitude area (a large drift or flight-path angle): pinned at its edge, ghosted.
+    if (auto pinned = pinned_flight_path_marker(s, view)) draw_fpm(c, *pinned, u, kGhostGreen);
     if (auto cue = fpa_reference_cue(s, view); cue && show(s, PfdSymbol::kFpaReference)) {
       draw_fpa_reference(c, *cue, s.roll_deg.value, u);
     }

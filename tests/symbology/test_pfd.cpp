@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "svs/symbology/pfd.h"
@@ -470,4 +471,70 @@ TEST(PfdHsi, HeadingFailureCrossesTheRoseAndTheTape) {
   const Overlay o = make_pfd_overlay(s, view(), font());
   EXPECT_TRUE(red_cross_over(o, l.hsi));
   EXPECT_TRUE(red_cross_over(o, l.heading_tape));
+}
+
+TEST(PfdAttitude, ZeroPitchLineSpansTheDisplayBrokenAtTheTapes) {
+  for (double roll : {0.0, 25.0}) {
+    PfdState s = level_flight();
+    s.roll_deg = valid(roll);
+    const Overlay o = make_pfd_overlay(s, view(), font());
+    const PfdLayout l = pfd_layout(view());
+    // The horizon's segments: white, 2 px, on the line through the conformal horizon point.
+    float min_x = 1e9f, max_x = -1e9f;
+    for (const auto& g : o.groups) {
+      if (g.rgba != Rgba{1.0f, 1.0f, 1.0f, 1.0f} || g.width_px != 2.0f * l.unit) continue;
+      for (const Segment& seg : g.segments) {
+        const float len = std::hypot(seg.b.x - seg.a.x, seg.b.y - seg.a.y);
+        if (len < 150.0f) continue;  // the horizon's pieces are long; ticks, rose and symbols are short
+        min_x = std::min({min_x, seg.a.x, seg.b.x});
+        max_x = std::max({max_x, seg.a.x, seg.b.x});
+        for (const Box& tape : {l.speed_tape, l.altitude_tape, l.vs_scale}) {
+          for (float t : {0.25f, 0.5f, 0.75f}) {
+            EXPECT_FALSE(tape.contains({seg.a.x + t * (seg.b.x - seg.a.x), seg.a.y + t * (seg.b.y - seg.a.y)})) << roll;
+          }
+        }
+      }
+    }
+    EXPECT_LE(min_x, 0.0f) << roll;  // to the display's edges, past the attitude box
+    EXPECT_GE(max_x, 1024.0f) << roll;
+  }
+}
+
+TEST(PfdAttitude, HorizonHeadingMarksSitAtTheirConformalAzimuthAtAnyPitch) {
+  // K tan(az) / cos(pitch) along the horizon: at 40° nose up the 120 mark
+  // (30° right of the heading) lies 31 % farther out than K tan(30°).
+  PfdState s = level_flight();
+  s.pitch_deg = valid(40.0);
+  constexpr double kK = 300.0, kDeg = std::numbers::pi / 180.0;
+  const PfdView v{1024, 768, kK};
+  const PfdLayout l = pfd_layout(v);
+  const Overlay o = make_pfd_overlay(s, v, font());
+  const float horizon_y = l.centre.y + static_cast<float>(kK * std::tan(40.0 * kDeg));
+  const float conformal = l.centre.x + static_cast<float>(kK * std::tan(30.0 * kDeg) / std::cos(40.0 * kDeg));
+  const float flat = l.centre.x + static_cast<float>(kK * std::tan(30.0 * kDeg));
+  const Rgba white{1.0f, 1.0f, 1.0f, 1.0f};
+  EXPECT_EQ(glyphs_in(o, {conformal - 12.0f, horizon_y - 40.0f, conformal + 12.0f, horizon_y}, &white), 2u);  // "12"
+  EXPECT_EQ(glyphs_in(o, {flat - 12.0f, horizon_y - 40.0f, flat + 12.0f, horizon_y}, &white), 0u);
+  // Nothing is labelled over the aircraft symbol (the horizon 3° below the boresight).
+  s.pitch_deg = valid(3.0);
+  EXPECT_EQ(glyphs_in(make_pfd_overlay(s, v, font()), {l.centre.x - 100.0f, l.centre.y - 20.0f, l.centre.x + 100.0f, l.centre.y + 20.0f}, &white), 0u);
+}
+
+TEST(PfdFlightPath, FpmBeyondTheAttitudeAreaIsPinnedGhostedAtItsEdge) {
+  PfdState s = level_flight();
+  EXPECT_TRUE(flight_path_marker(s, view()).has_value());
+  EXPECT_FALSE(pinned_flight_path_marker(s, view()).has_value());
+  s.fpa_deg = valid(-25.0);  // a steep descent: conformally below the attitude area
+  const PfdLayout l = pfd_layout(view());
+  EXPECT_FALSE(flight_path_marker(s, view()).has_value());
+  const auto pinned = pinned_flight_path_marker(s, view());
+  ASSERT_TRUE(pinned);
+  EXPECT_TRUE(l.attitude.contains(*pinned));
+  EXPECT_GT(pinned->y, l.centre.y + 150.0f);  // down at the edge, in the FPM's column
+  EXPECT_NEAR(pinned->x, l.centre.x + 11.0f, 12.0f);
+  bool ghost = false;
+  for (const auto& g : make_pfd_overlay(s, view(), font()).groups) ghost = ghost || (g.rgba[1] == 1.0f && g.rgba[3] < 0.5f);
+  EXPECT_TRUE(ghost);
+  s.ground_speed_kt = valid(20.0);  // below the FPM's speed: neither
+  EXPECT_FALSE(pinned_flight_path_marker(s, view()).has_value());
 }

@@ -130,6 +130,11 @@ bool svs_available(const PfdState& state);
 // shown (attitude, heading, track, FPA or ground speed not good, GS < 30 kt).
 std::optional<Point> flight_path_marker(const PfdState& state, const PfdView& view);
 
+// Where the flight path marker is drawn ghosted when the conformal one is off
+// the attitude area (its inputs good): on the line from the boresight towards
+// it, pinned inside the area's edge. Nothing while the FPM itself is shown.
+std::optional<Point> pinned_flight_path_marker(const PfdState& state, const PfdView& view);
+
 // Where the flight-path-angle reference cue sits (its centre; drawn as two
 // magenta bars either side), or nothing when the FPM is not shown or no
 // reference is selected: the cue only means something next to the FPM.
