@@ -15,7 +15,8 @@ add_library(svs_sim
   src/aircraft.cpp
   src/track.cpp
   src/weather_cells.cpp
-  src/simulator.cpp)
+  src/simulator.cpp
+  src/xplane_rref_server.cpp)
 add_library(svs::sim ALIAS svs_sim)
 target_include_directories(svs_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(svs_sim PUBLIC svs::core svs::terrain svs::datalink glm::glm

@@ -1,5 +1,6 @@
 // svs replay SCENARIO --out DIR   (simulator + display, virtual clock, loopback UDP / CAN)
-// svs sim SCENARIO --udp HOST --can IFACE   (live: sends in real time for `svs run`)
+// svs sim SCENARIO --udp HOST --can IFACE [--rref]   (live: sends in real time for `svs run`;
+//   --rref: answers X-Plane RREF subscriptions on X-Plane's port, as X-Plane would)
 #include "svs/app/scenario_commands.h"
 
 #include <chrono>
@@ -15,6 +16,7 @@
 #include "svs/datalink/transport.h"
 #include "svs/app/config.h"
 #include "svs/sim/simulator.h"
+#include "svs/sim/xplane_rref_server.h"
 
 namespace svs::app {
 namespace {
@@ -90,7 +92,22 @@ struct SimArgs {
   std::string can_interface;
   double speed = 1.0;
   bool loop = false;
+  bool rref = false;                       // act as X-Plane for RREF subscriptions
+  std::string rref_bind = "::";
+  std::uint16_t rref_port = datalink::kXPlaneReceivePort;
 };
+
+void print_rref_summary(const sim::XPlaneRrefServer& server) {
+  const sim::RrefServerCounters& c = server.counters();
+  std::printf("svs sim: rref: %llu requests (%llu cancellations, %llu bad, %llu for datarefs not simulated), "
+              "%zu subscriptions at the end, %llu replies with %llu values, %llu withheld (failed sensor, no terrain for y_agl), "
+              "%llu send errors\n",
+              static_cast<unsigned long long>(c.requests), static_cast<unsigned long long>(c.cancellations),
+              static_cast<unsigned long long>(c.bad_requests), static_cast<unsigned long long>(c.unknown_datarefs),
+              server.subscriptions().size(), static_cast<unsigned long long>(c.replies),
+              static_cast<unsigned long long>(c.values), static_cast<unsigned long long>(c.withheld),
+              static_cast<unsigned long long>(c.send_errors));
+}
 
 int run_sim_command(const SimArgs& a) {
   auto sc = sim::load_scenario(a.scenario);
@@ -125,7 +142,9 @@ int run_sim_command(const SimArgs& a) {
       continue;
     }
     if (a.udp_host.empty()) {
-      std::fprintf(stderr, "svs: error: %s sends %s over UDP: give --udp HOST\n", sc->name.c_str(), datalink::to_string(p));
+      if (a.rref) continue;  // answering RREF only: the scenario's UDP streams stay unsent
+      std::fprintf(stderr, "svs: error: %s sends %s over UDP: give --udp HOST (or --rref alone)\n", sc->name.c_str(),
+                   datalink::to_string(p));
       return 1;
     }
     auto s = datalink::UdpSender::open(a.udp_host, number);
@@ -137,8 +156,22 @@ int run_sim_command(const SimArgs& a) {
     std::printf("svs sim: %s -> %s:%u\n", datalink::to_string(p), a.udp_host.c_str(), number);
   }
   if (can) std::printf("svs sim: CAN -> %s\n", a.can_interface.c_str());
+  std::optional<datalink::UdpSocket> rref_socket;
+  sim::XPlaneRrefServer rref;
+  if (a.rref) {
+    auto s = datalink::UdpSocket::bind(a.rref_bind, a.rref_port);
+    if (!s) {
+      std::fprintf(stderr, "svs: error: --rref: %s (is X-Plane, or another svs sim --rref, on this machine? --rref-port)\n",
+                   s.error().message.c_str());
+      return 1;
+    }
+    rref_socket.emplace(std::move(*s));
+    std::printf("svs sim: answering X-Plane RREF subscriptions on [%s]:%u\n", a.rref_bind.c_str(), rref_socket->port());
+    if (a.udp_host.empty()) std::printf("svs sim: no --udp: the scenario's UDP streams are not sent\n");
+  }
   install_stop_handlers();
   std::uint64_t sent = 0, errors = 0;
+  const TimePoint served_from = Clock::now();  // the RREF server's clock: real seconds, across --loop restarts
   do {
     auto simulator = sim::Simulator::create(*sc);
     if (!simulator) {
@@ -151,19 +184,26 @@ int run_sim_command(const SimArgs& a) {
     // Real time: advance in 2 ms steps and send what fell due, each at its time.
     for (double t = 0.0; t <= (*simulator)->duration_s() && stop_requested() == 0; t += 0.002) {
       for (const sim::Outgoing& m : (*simulator)->advance_to(t)) {
+        const auto to = udp.find(m.protocol);
+        if (!m.is_can() && to == udp.end()) continue;  // --rref without --udp
         std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(Duration(m.t_s / a.speed)));
-        const Status s = m.is_can() ? can->send(m.frame) : udp.at(m.protocol).send(m.bytes);
+        const Status s = m.is_can() ? can->send(m.frame) : to->second.send(m.bytes);
         if (s) {
           ++sent;
         } else if (errors++ < 5) {
           std::fprintf(stderr, "svs sim: warning: %s\n", s.error().message.c_str());
         }
       }
+      if (rref_socket) {
+        std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(Duration(t / a.speed)));
+        rref.service(*rref_socket, seconds_between(served_from, Clock::now()), **simulator);
+      }
     }
   } while (a.loop && stop_requested() == 0);
   std::printf("svs sim: sent %llu messages, %llu send errors\n", static_cast<unsigned long long>(sent),
               static_cast<unsigned long long>(errors));
-  return errors > 0 ? 1 : 0;
+  if (rref_socket) print_rref_summary(rref);
+  return errors > 0 || rref.counters().send_errors > 0 ? 1 : 0;
 }
 
 }  // namespace
@@ -206,6 +246,12 @@ void add_sim_command(CLI::App& app) {
   cmd->add_option("--can", a->can_interface, "SocketCAN interface for the CAN streams");
   cmd->add_option("--speed", a->speed, "time factor (2 = twice real time)")->check(CLI::Range(0.05, 100.0));
   cmd->add_flag("--loop", a->loop, "start over at the end");
+  cmd->add_flag("--rref", a->rref,
+                "act as X-Plane for RREF dataref subscriptions: listen on --rref-port, answer each subscriber at its rate "
+                "(for svs run/monitor --udp xplane-rref:PORT --xplane-address HOST:PORT); without --udp nothing else is sent");
+  cmd->add_option("--rref-port", a->rref_port, "UDP port the RREF requests arrive on (default 49000, X-Plane's; 0: any free port, printed)")
+      ->check(CLI::Range(0, 65535));
+  cmd->add_option("--rref-bind", a->rref_bind, "local address for --rref (default :: = all IPv6 and IPv4)");
   cmd->callback([a] { throw CLI::RuntimeError(run_sim_command(*a)); });
 }
 

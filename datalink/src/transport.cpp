@@ -90,7 +90,12 @@ std::string udp_port_holder(std::uint16_t port) {
   return "";
 }
 
-Result<Fd> open_udp(const UdpEndpoint& ep, int rcvbuf) {
+// The display's advice when its port is taken.
+constexpr const char* kDisplayPortHint =
+    "; to record beside a running display, record its traffic with tshark/tcpdump on the port, or stop it and "
+    "let `svs record` take the port";
+
+Result<Fd> open_udp(const UdpEndpoint& ep, int rcvbuf, const char* in_use_hint) {
   in6_addr a6{};
   in_addr a4{};
   const bool v6 = ::inet_pton(AF_INET6, ep.bind_address.c_str(), &a6) == 1;
@@ -130,8 +135,7 @@ Result<Fd> open_udp(const UdpEndpoint& ep, int rcvbuf) {
     if (err == EADDRINUSE) {
       const std::string holder = udp_port_holder(ep.port);
       why += holder.empty() ? " (another process receives on it)" : " (held by " + holder + ")";
-      why += "; to record beside a running display, record its traffic with tshark/tcpdump on the port, or stop it and "
-             "let `svs record` take the port";
+      why += in_use_hint;
     }
     return make_error(ErrorCode::kPlatform, why);
   }
@@ -444,7 +448,7 @@ Result<std::unique_ptr<Datalink>> Datalink::start(DatalinkConfig config, StateSt
   impl->store = &store;
   for (const UdpEndpoint& ep : config.udp) {
     if (is_can(ep.protocol)) return make_error(ErrorCode::kConfig, std::string("udp: ") + to_string(ep.protocol) + " is a CAN protocol");
-    auto fd = open_udp(ep, config.socket_receive_buffer_bytes);
+    auto fd = open_udp(ep, config.socket_receive_buffer_bytes, kDisplayPortHint);
     if (!fd) return fd.error();
     auto ch = std::make_unique<Impl::Channel>();
     ch->fd = std::move(fd).value();
@@ -564,6 +568,67 @@ Status UdpSender::send(std::span<const std::uint8_t> bytes) {
   if (n < 0 || static_cast<std::size_t>(n) != bytes.size()) return make_error(ErrorCode::kIo, "udp sender: sendto: " + errno_text());
   return {};
 }
+
+
+Result<UdpSocket> UdpSocket::bind(const std::string& bind_address, std::uint16_t port) {
+  UdpEndpoint ep;
+  ep.bind_address = bind_address;
+  ep.port = port;
+  auto fd = open_udp(ep, 0, "");
+  if (!fd) return fd.error();
+  const int raw = fd->fd;
+  fd->fd = -1;
+  return UdpSocket(raw);
+}
+
+UdpSocket::UdpSocket(UdpSocket&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+UdpSocket& UdpSocket::operator=(UdpSocket&& o) noexcept {
+  if (this != &o) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = o.fd_;
+    o.fd_ = -1;
+  }
+  return *this;
+}
+UdpSocket::~UdpSocket() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+std::optional<UdpSocket::Datagram> UdpSocket::receive() {
+  std::array<std::uint8_t, 65536> buf;
+  sockaddr_storage from{};
+  socklen_t len = sizeof from;
+  const ssize_t got = ::recvfrom(fd_, buf.data(), buf.size(), MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), &len);
+  if (got < 0) return std::nullopt;  // EAGAIN: nothing waiting (an ICMP error for an earlier send is dropped too)
+  Datagram d;
+  d.bytes.assign(buf.begin(), buf.begin() + got);
+  char text[INET6_ADDRSTRLEN] = {};
+  if (from.ss_family == AF_INET6) {
+    const auto* sa = reinterpret_cast<const sockaddr_in6*>(&from);
+    d.from.port = ntohs(sa->sin6_port);
+    if (IN6_IS_ADDR_V4MAPPED(&sa->sin6_addr)) ::inet_ntop(AF_INET, &sa->sin6_addr.s6_addr[12], text, sizeof text);
+    else ::inet_ntop(AF_INET6, &sa->sin6_addr, text, sizeof text);
+  } else {
+    const auto* sa = reinterpret_cast<const sockaddr_in*>(&from);
+    d.from.port = ntohs(sa->sin_port);
+    ::inet_ntop(AF_INET, &sa->sin_addr, text, sizeof text);
+  }
+  d.from.host = text;
+  return d;
+}
+
+Status UdpSocket::send_to(const UdpPeer& to, std::span<const std::uint8_t> bytes) {
+  auto addr = socket_address(to.host, to.port, socket_family(fd_));
+  if (!addr) return make_error(addr.error().code, "udp: send to " + addr.error().message);
+  const ssize_t n = ::sendto(fd_, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(addr->data()),
+                             static_cast<socklen_t>(addr->size()));
+  if (n < 0 || static_cast<std::size_t>(n) != bytes.size()) {
+    return make_error(ErrorCode::kIo, "udp: sendto " + to.host + ":" + std::to_string(to.port) + ": " + errno_text());
+  }
+  return {};
+}
+
+std::uint16_t UdpSocket::port() const { return bound_port(fd_); }
 
 
 Result<CanSender> CanSender::open(const std::string& interface) {

@@ -1,4 +1,4 @@
-svs_add_test(test_sim SOURCES test_scripted_flight.cpp test_simulator.cpp LIBS svs::sim LABELS sim)
+svs_add_test(test_sim SOURCES test_scripted_flight.cpp test_simulator.cpp test_xplane_rref_server.cpp LIBS svs::sim LABELS sim)
 # NEXRAD Level III and GRIB winds into our weather messages (svs weather).
 find_package(BZip2 REQUIRED)
 svs_add_test(test_sim_weather SOURCES test_nexrad_level3.cpp test_weather_import.cpp

@@ -126,6 +126,31 @@ class UdpSender {
   std::vector<std::uint8_t> addr_;  // sockaddr bytes
 };
 
+// A bound UDP socket that receives datagrams and answers their senders: the
+// simulator's stand-in for X-Plane's receive port (49000), which takes RREF
+// subscriptions and sends the replies back to the port each came from.
+class UdpSocket {
+ public:
+  // bind_address "::" (every IPv6 and IPv4 address), "0.0.0.0", "127.0.0.1", ...; port 0: ephemeral.
+  static Result<UdpSocket> bind(const std::string& bind_address, std::uint16_t port);
+  UdpSocket(UdpSocket&& other) noexcept;
+  UdpSocket& operator=(UdpSocket&& other) noexcept;
+  ~UdpSocket();
+
+  struct Datagram {
+    std::vector<std::uint8_t> bytes;
+    UdpPeer from;  // numeric; an IPv4 sender on a dual-stack socket as IPv4
+  };
+  // The next waiting datagram, without blocking; nullopt when none is waiting.
+  std::optional<Datagram> receive();
+  Status send_to(const UdpPeer& to, std::span<const std::uint8_t> bytes);
+  std::uint16_t port() const;  // as bound
+
+ private:
+  explicit UdpSocket(int fd) : fd_(fd) {}
+  int fd_ = -1;
+};
+
 // A SocketCAN raw sender (the simulator's CAN transmitters). Other sockets on
 // the same host see what it sends (the kernel's CAN loopback is on by default).
 class CanSender {

@@ -66,6 +66,8 @@ class Simulator {
   const ApproachPath& path() const { return *path_; }
   const SimCounters& counters() const { return counters_; }
   const TrackStats* track_stats() const { return track_ ? &track_->stats : nullptr; }
+  // Whether a failure of this kind is active at t (a transmitter leaves out or flags what it carries).
+  bool failed(FailureKind k, double t_s) const;
   // Failures active at t, e.g. {"attitude", "gps_stale"}.
   std::vector<std::string> active_failures(double t_s) const;
 
@@ -77,7 +79,6 @@ class Simulator {
     double next_s() const { return offset_s + static_cast<double>(sent) / spec.rate_hz; }
   };
   explicit Simulator(const Scenario& scenario);
-  bool failed(FailureKind k, double t_s) const;
   void emit(Stream& s, double t_s, std::vector<Outgoing>& out);
   void emit_garbage(const FailureSpec& f, std::size_t index, double t_s, std::vector<Outgoing>& out);
 
