@@ -95,5 +95,19 @@ Result<datalink::CanEndpoint> parse_can(const std::string& item, bool allow_bare
   return ep;
 }
 
+void add_udp_options(CLI::App& cmd, UdpOptions& o, bool allow_bare) {
+  cmd.add_option("--udp", o.udp,
+                 allow_bare ? "[PROTO:]PORT[,...]: UDP ports to record (to OUT/udp.pcap); PROTO one of " + datalink::protocol_name_list(false)
+                            : "PROTO:PORT[,PROTO:PORT...], PROTO one of " + datalink::protocol_name_list(false));
+  cmd.add_option("--bind", o.bind, "local address for --udp (default :: = all IPv6 and IPv4)");
+  cmd.add_option("--xplane-address", o.xplane_address,
+                 "HOST:PORT where X-Plane receives, for xplane-rref endpoints to subscribe at (default 127.0.0.1:49000)");
+}
+
+Result<std::vector<datalink::UdpEndpoint>> udp_endpoints(const UdpOptions& o, bool allow_bare) {
+  auto xplane = parse_peer(o.xplane_address);
+  if (!xplane) return make_error(xplane.error().code, "--xplane-address: " + xplane.error().message);
+  return parse_udp_list(o.udp, o.bind, allow_bare, *xplane);
+}
 
 }  // namespace svs::app

@@ -17,12 +17,10 @@ namespace svs::app {
 namespace {
 
 struct MonitorOptions {
-  std::vector<std::string> udp;
+  UdpOptions udp;
   std::vector<std::string> can;
   std::string candump;
   std::string uat;
-  std::string bind = "::";
-  std::string xplane_address = "127.0.0.1:49000";
   double for_s = 0.0;
   double interval_s = 1.0;
 };
@@ -30,12 +28,7 @@ struct MonitorOptions {
 int run_monitor(const MonitorOptions& o) {
   datalink::StateStore store;
   datalink::DatalinkConfig cfg;
-  auto xplane = parse_peer(o.xplane_address);
-  if (!xplane) {
-    std::fprintf(stderr, "svs monitor: --xplane-address: %s\n", xplane.error().message.c_str());
-    return 2;
-  }
-  auto udp = parse_udp_list(o.udp, o.bind, false, *xplane);
+  auto udp = udp_endpoints(o.udp, false);
   if (!udp) {
     std::fprintf(stderr, "svs monitor: %s\n", udp.error().message.c_str());
     return 2;
@@ -141,13 +134,10 @@ int run_monitor(const MonitorOptions& o) {
 void add_monitor_command(CLI::App& app) {
   auto o = std::make_shared<MonitorOptions>();
   CLI::App* cmd = app.add_subcommand("monitor", "receive datalink sources and print the state store as JSON lines");
-  cmd->add_option("--udp", o->udp, "PROTO:PORT[,PROTO:PORT...], PROTO one of " + datalink::protocol_name_list(false));
+  add_udp_options(*cmd, o->udp, false);
   cmd->add_option("--can", o->can, "PROTO:IFACE, PROTO canaerospace or canfix (repeatable)");
   cmd->add_option("--candump", o->candump, "PROTO:FILE: decode a candump log instead of (or besides) live sources");
   cmd->add_option("--uat", o->uat, "a dump978 or Stratux capture (.txt, .txt.gz): its FIS-B NEXRAD blocks, summarised");
-  cmd->add_option("--bind", o->bind, "local address for --udp (default :: = all IPv6 and IPv4)");
-  cmd->add_option("--xplane-address", o->xplane_address,
-                  "HOST:PORT where X-Plane receives, for xplane-rref endpoints to subscribe at (default 127.0.0.1:49000)");
   cmd->add_option("--for", o->for_s, "seconds to run, then print a last line and exit (default: until Ctrl-C)");
   cmd->add_option("--interval", o->interval_s, "seconds between lines (default 1)");
   cmd->callback([o] { throw CLI::RuntimeError(run_monitor(*o)); });

@@ -21,10 +21,9 @@ namespace svs::app {
 namespace {
 
 struct RecordOptions {
-  std::vector<std::string> udp;
+  UdpOptions udp;
   std::vector<std::string> can;
   std::string out_dir = "svs-record";
-  std::string bind = "::";
   double for_s = 0.0;
   std::string config_path;  // the display's configuration, kept in the recording (display.toml)
   std::string dem;
@@ -53,7 +52,7 @@ int run_record(const RecordOptions& o) {
     }
   }
   datalink::DatalinkConfig cfg;
-  auto udp = parse_udp_list(o.udp, o.bind, true);
+  auto udp = udp_endpoints(o.udp, true);
   if (!udp) {
     std::fprintf(stderr, "svs record: %s\n", udp.error().message.c_str());
     return 2;
@@ -171,10 +170,9 @@ int run_record(const RecordOptions& o) {
 void add_record_command(CLI::App& app) {
   auto o = std::make_shared<RecordOptions>();
   CLI::App* cmd = app.add_subcommand("record", "record received traffic into a recording folder: UDP to pcap, CAN to a candump log, a manifest and the display configuration (docs/replay-ci.md)");
-  cmd->add_option("--udp", o->udp, "[PROTO:]PORT[,...]: UDP ports to record (to OUT/udp.pcap)");
+  add_udp_options(*cmd, o->udp, true);
   cmd->add_option("--can", o->can, "[PROTO:]IFACE: CAN interface to record (to OUT/can.log; repeatable)");
   cmd->add_option("--out-dir", o->out_dir, "output folder (default svs-record)");
-  cmd->add_option("--bind", o->bind, "local address for --udp (default ::)");
   cmd->add_option("--for", o->for_s, "seconds to record (default: until Ctrl-C)");
   cmd->add_option("--config", o->config_path, "the display's configuration (TOML), kept as OUT/display.toml for svs replay");
   cmd->add_option("--dem", o->dem, "the display's DEM (terrain.dem), named with its CRC-32 in OUT/manifest.toml");

@@ -1,4 +1,14 @@
 svs_add_test(test_sim SOURCES test_scripted_flight.cpp test_simulator.cpp test_xplane_rref_server.cpp LIBS svs::sim LABELS sim)
+# svs sim answering X-Plane RREF for a real svs monitor and svs record, on loopback.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Svs.SimAnswersRrefSubscriptionsOfMonitor
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_rref.py $<TARGET_FILE:svs> monitor)
+  add_test(NAME Svs.RecordSubscribesToXPlaneAddressByRref
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_rref.py $<TARGET_FILE:svs> record)
+  set_tests_properties(Svs.SimAnswersRrefSubscriptionsOfMonitor Svs.RecordSubscribesToXPlaneAddressByRref
+    PROPERTIES LABELS "cli;sim" PASS_REGULAR_EXPRESSION "sim_rref (monitor|record): ok")
+endif()
 # NEXRAD Level III and GRIB winds into our weather messages (svs weather).
 find_package(BZip2 REQUIRED)
 svs_add_test(test_sim_weather SOURCES test_nexrad_level3.cpp test_weather_import.cpp

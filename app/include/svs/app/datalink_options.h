@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "svs/app/stop_signal.h"  // SIGINT / SIGTERM end monitor, record and sim cleanly
 #include "svs/core/result.h"
 #include "svs/datalink/transport.h"
@@ -21,5 +23,18 @@ Result<std::vector<datalink::UdpEndpoint>> parse_udp_list(const std::vector<std:
 // "HOST:PORT" or "[IPV6]:PORT", a numeric address (the datalink resolves no names).
 Result<datalink::UdpPeer> parse_peer(const std::string& text);
 Result<datalink::CanEndpoint> parse_can(const std::string& item, bool allow_bare);
+
+// The UDP options of `svs monitor` and `svs record`, one definition for both:
+// --udp, --bind and --xplane-address (where xplane-rref endpoints send their
+// subscriptions; `svs run` has it as the [datalink] xplane_address key).
+struct UdpOptions {
+  std::vector<std::string> udp;
+  std::string bind = "::";
+  std::string xplane_address = "127.0.0.1:49000";
+};
+// allow_bare: a port without PROTO: is accepted (record: the bytes are kept, not decoded).
+void add_udp_options(CLI::App& cmd, UdpOptions& o, bool allow_bare);
+// The endpoints; an error names the option.
+Result<std::vector<datalink::UdpEndpoint>> udp_endpoints(const UdpOptions& o, bool allow_bare);
 
 }  // namespace svs::app
