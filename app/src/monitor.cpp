@@ -113,7 +113,8 @@ int run_monitor(const MonitorOptions& o) {
       const auto now = Clock::now();
       if (bounded && now >= end) break;
       if (now >= next) {
-        std::printf("%s\n", datalink::snapshot_to_json(store.snapshot(now), seconds_between(t0, now)).c_str());
+        const auto channels = link->stats();
+        std::printf("%s\n", datalink::snapshot_to_json(store.snapshot(now), seconds_between(t0, now), channels).c_str());
         std::fflush(stdout);
         next += std::chrono::duration_cast<Clock::duration>(interval);
       }
@@ -124,7 +125,8 @@ int run_monitor(const MonitorOptions& o) {
     link->stop();
   }
   const auto now = Clock::now();
-  std::printf("%s\n", datalink::snapshot_to_json(store.snapshot(now), seconds_between(t0, now)).c_str());
+  const std::vector<datalink::ChannelStats> channels = link ? link->stats() : std::vector<datalink::ChannelStats>{};
+  std::printf("%s\n", datalink::snapshot_to_json(store.snapshot(now), seconds_between(t0, now), channels).c_str());
   std::fflush(stdout);
   return 0;
 }

@@ -87,6 +87,7 @@ void Ingest::publish_checked(std::span<Sample> samples, TimePoint rx, std::uint6
   }
   store_.publish(source_, samples, rx);
   store_.count_message(source_, rx);
+  store_.count_values(source_, samples.size(), 0);
   store_.count_range_errors(source_, non_finite + out_of_range);
   if (non_finite) store_.count_error(source_, DecodeError::kNonFinite);
   if (out_of_range) store_.count_error(source_, DecodeError::kOutOfRange);
@@ -131,7 +132,10 @@ void Ingest::datagram(std::span<const std::uint8_t> bytes, TimePoint rx) {
 void Ingest::xplane_rref(std::span<const std::uint8_t> bytes, TimePoint rx) {
   auto x = xplane_rref_decode(bytes);
   if (!x) return fail(x.error().kind);
-  if (x->unknown_indices) fail(DecodeError::kUnknownId);
+  if (x->unknown_indices) {
+    fail(DecodeError::kUnknownId);
+    store_.count_values(source_, 0, x->unknown_indices);
+  }
   Batch b;
   for (std::size_t i = 0; i < kValueCount; ++i) {
     const auto& v = x->values[i];

@@ -1,7 +1,10 @@
 #include "svs/datalink/snapshot_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
+#include <utility>
 
 namespace svs::datalink {
 
@@ -29,9 +32,41 @@ void number(std::string& out, double v, const char* fmt = "%.9g") {
 
 void u64(std::string& out, std::uint64_t v) { out += std::to_string(v); }
 
+// ,"key":v for each pair.
+void fields(std::string& o, std::initializer_list<std::pair<const char*, std::uint64_t>> kv) {
+  for (const auto& [k, v] : kv) {
+    o += ",\"";
+    o += k;
+    o += "\":";
+    u64(o, v);
+  }
+}
+
+void channel_json(std::string& o, const SourceCounters& c, const ChannelStats* ch, bool rref) {
+  if (ch != nullptr) {
+    o += ",\"channel\":{\"name\":";
+    escape(o, ch->name);
+    fields(o, {{"received", ch->received}, {"queue_drops", ch->queue_drops}, {"kernel_drops", ch->kernel_drops},
+               {"decoded", ch->decoded}});
+    o += '}';
+  }
+  if (!rref) return;
+  const auto kind = [&](DecodeError k) { return c.errors_by_kind[static_cast<std::size_t>(k)]; };
+  o += ",\"rref\":{\"replies_decoded\":";
+  u64(o, c.messages);
+  fields(o, {{"values_decoded", c.values},
+             {"unknown_indices", c.unknown_items},
+             {"bad_packets", kind(DecodeError::kTooShort) + kind(DecodeError::kBadMagic) + kind(DecodeError::kBadLength)}});
+  if (ch != nullptr) {
+    fields(o, {{"subscriptions_sent", ch->requests_sent}, {"subscription_errors", ch->send_errors},
+               {"replies_received", ch->received}});
+  }
+  o += '}';
+}
+
 }  // namespace
 
-std::string snapshot_to_json(const StateSnapshot& s, double elapsed_s) {
+std::string snapshot_to_json(const StateSnapshot& s, double elapsed_s, std::span<const ChannelStats> channels) {
   std::string o = "{\"t\":";
   number(o, elapsed_s, "%.3f");
   o += ",\"values\":{";
@@ -63,7 +98,8 @@ std::string snapshot_to_json(const StateSnapshot& s, double elapsed_s) {
   }
   o += "},\"sources\":{";
   first = true;
-  for (const SourceSnapshot& src : s.sources) {
+  for (std::size_t id = 0; id < s.sources.size(); ++id) {
+    const SourceSnapshot& src = s.sources[id];
     const SourceCounters& c = src.counters;
     if (src.name == "local" && c.messages == 0) continue;
     if (!first) o += ',';
@@ -89,6 +125,8 @@ std::string snapshot_to_json(const StateSnapshot& s, double elapsed_s) {
     u64(o, c.position_reacquired);
     o += ",\"magnetic_unconverted\":";
     u64(o, c.magnetic_unconverted);
+    o += ",\"values\":";
+    u64(o, c.values);
     o += ",\"errors\":{";
     bool fe = true;
     for (std::size_t k = 0; k < kDecodeErrorCount; ++k) {
@@ -99,7 +137,10 @@ std::string snapshot_to_json(const StateSnapshot& s, double elapsed_s) {
       o += ':';
       u64(o, c.errors_by_kind[k]);
     }
-    o += "}}";
+    o += '}';
+    const auto ch = std::find_if(channels.begin(), channels.end(), [&](const ChannelStats& x) { return x.source == id; });
+    channel_json(o, c, ch == channels.end() ? nullptr : &*ch, src.protocol == Protocol::kXPlaneRref);
+    o += '}';
   }
   o += "},\"traffic\":";
   u64(o, s.traffic.size());

@@ -251,6 +251,12 @@ void StateStore::count_error(SourceId source, DecodeError kind) {
   c.errors_by_kind[static_cast<std::size_t>(kind)]++;
 }
 
+void StateStore::count_values(SourceId source, std::uint64_t published, std::uint64_t unknown_items) {
+  std::lock_guard lock(mutex_);
+  sources_[source].counters.values += published;
+  sources_[source].counters.unknown_items += unknown_items;
+}
+
 void StateStore::count_range_errors(SourceId source, std::uint64_t values) {
   if (values == 0) return;
   std::lock_guard lock(mutex_);
@@ -342,7 +348,7 @@ StateSnapshot StateStore::snapshot(TimePoint now) {
     }
     s.sources.reserve(sources_.size());
     for (const Source& src : sources_) {
-      s.sources.push_back(SourceSnapshot{src.config.name, src.config.priority, src.counters, src.last_receive});
+      s.sources.push_back(SourceSnapshot{src.config.name, src.config.priority, src.counters, src.last_receive, src.config.protocol});
     }
     s.traffic.reserve(traffic_.size());
     for (const auto& [addr, t] : traffic_) {

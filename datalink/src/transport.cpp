@@ -527,7 +527,7 @@ std::vector<ChannelStats> Datalink::stats() const {
   std::vector<ChannelStats> out;
   for (const auto& ch : impl_->channels) {
     out.push_back(ChannelStats{ch->name, ch->received.load(), ch->queue_drops.load(), ch->kernel_drops.load(), ch->decoded.load(),
-                               ch->requests_sent.load(), ch->send_errors.load()});
+                               ch->requests_sent.load(), ch->send_errors.load(), ch->source, ch->protocol});
   }
   return out;
 }

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "svs/datalink/ingest.h"
+#include "svs/datalink/snapshot_json.h"
 #include "svs/datalink/transport.h"
 #include "svs/datalink/xplane_rref.h"
 
@@ -237,6 +238,24 @@ TEST(XPlaneRref, UnknownIndicesAreCountedAndTheRestPublished) {
   EXPECT_EQ(errors_of(s, src, DecodeError::kUnknownId), 2u);  // once per datagram
   EXPECT_EQ(errors_of(s, src, DecodeError::kBadLength), 1u);
   EXPECT_EQ(s.sources[src].counters.messages, 1u);
+  EXPECT_EQ(s.sources[src].counters.unknown_items, 3u);  // each index: 99, -1, 1000
+  EXPECT_EQ(s.sources[src].counters.values, 1u);         // roll
+
+  // svs monitor's "rref" block says the same (the channel part comes with a Datalink's stats).
+  ChannelStats ch;
+  ch.name = "xplane-rref:49010";
+  ch.received = 3;
+  ch.decoded = 3;
+  ch.requests_sent = 30;
+  ch.source = src;
+  ch.protocol = Protocol::kXPlaneRref;
+  const std::string json = snapshot_to_json(s, 1.0, std::span(&ch, 1));
+  EXPECT_NE(json.find("\"rref\":{\"replies_decoded\":1,\"values_decoded\":1,\"unknown_indices\":3,\"bad_packets\":1,"
+                      "\"subscriptions_sent\":30,\"subscription_errors\":0,\"replies_received\":3}"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("\"channel\":{\"name\":\"xplane-rref:49010\",\"received\":3,"), std::string::npos) << json;
+  EXPECT_EQ(snapshot_to_json(s, 1.0).find("\"channel\""), std::string::npos);  // no Datalink: no channel part
 }
 
 namespace {

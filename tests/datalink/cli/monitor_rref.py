@@ -5,7 +5,10 @@ documented layout (struct '<4sxii400s' requests; 'RREF,' + '<if' pairs
 replies), independent of the C++ codec. It starts `svs monitor --udp
 xplane-rref:PORT --xplane-address 127.0.0.1:XPORT`, answers every dataref
 the monitor asks for by the monitor's own indices, and checks the decoded
-state in the JSON lines and the cancellation (frequency 0) at exit."""
+state in the JSON lines and the cancellation (frequency 0) at exit. Once, it
+also sends a reply carrying an index nobody subscribed (99, beside a known
+one) and a reply cut short: the monitor's "rref" counters must count exactly
+those, and the requests, replies and values this script saw and sent."""
 import json
 import random
 import socket
@@ -43,6 +46,7 @@ mon = subprocess.Popen([svs, "monitor", "--udp", f"xplane-rref:{port}", "--bind"
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 subscribed, frequency, requests, unknown = {}, {}, 0, []
+sent_replies, sent_pairs, oddities_sent = 0, 0, False
 display = None
 deadline = time.monotonic() + 8.0
 while mon.poll() is None and time.monotonic() < deadline:
@@ -61,7 +65,16 @@ while mon.poll() is None and time.monotonic() < deadline:
     if display and live:  # answer at about 20 Hz, in two datagrams as X-Plane may
         items = sorted(live.items())
         for part in (items[: len(items) // 2], items[len(items) // 2:]):
+            if not part:
+                continue  # one live subscription: one datagram (an empty one would be too_short)
             xp.sendto(b"RREF," + b"".join(struct.pack("<if", i, state[p]) for i, p in part), display)
+            sent_replies += 1
+            sent_pairs += len(part)
+        if not oddities_sent and len(live) == len(state):
+            i0, p0 = items[0]
+            xp.sendto(b"RREF," + struct.pack("<if", 99, 1.0) + struct.pack("<if", i0, state[p0]), display)
+            xp.sendto(b"RREF," + struct.pack("<if", i0, state[p0])[:5], display)  # a body not a multiple of 8
+            oddities_sent = True
 out, err = mon.communicate(timeout=10)
 # The cancellations arrive as the monitor stops.
 xp.settimeout(0.5)
@@ -70,13 +83,26 @@ try:
         data, _ = xp.recvfrom(2048)
         _, freq, index, _ = struct.unpack("<4sxii400s", data)
         frequency[index] = freq
+        requests += 1
 except socket.timeout:
     pass
 
 last = json.loads(out.strip().splitlines()[-1])
 def value(name):
     return last["values"][name]["value"]
+source = next(v for k, v in last["sources"].items() if k.startswith("xplane-rref"))
+rref, channel = source.get("rref", {}), source.get("channel", {})
 checks = {
+    "rref counters in the JSON": all(k in rref for k in ("subscriptions_sent", "subscription_errors", "replies_received",
+                                                         "replies_decoded", "values_decoded", "unknown_indices", "bad_packets")),
+    "subscriptions sent: every request this script got": rref.get("subscriptions_sent") == requests
+        and rref.get("subscription_errors") == 0,
+    "replies received: all sent, less those after the monitor stopped": oddities_sent
+        and 0.8 * (sent_replies + 2) <= rref.get("replies_received", 0) <= sent_replies + 2,
+    "one bad packet, the rest decoded": rref.get("bad_packets") == 1
+        and rref.get("replies_decoded") == rref.get("replies_received", 0) - 1 == channel.get("decoded", 0) - 1,
+    "one unknown index": rref.get("unknown_indices") == 1,
+    "values decoded: the known pairs of the decoded replies": 0.8 * sent_pairs <= rref.get("values_decoded", 0) <= sent_pairs + 1,
     "no unknown datarefs asked for": not unknown,
     "all 15 datarefs subscribed": len(subscribed) == len(state),
     "every subscription cancelled at exit": all(f == 0 for f in frequency.values()),
@@ -86,7 +112,8 @@ checks = {
     "baro 1013.2 hPa": abs(value("baro_setting") - 1013.2) < 0.1,
     "roll -10": abs(value("roll") + 10.0) < 1e-5,
 }
-print(f"monitor_rref: {requests} requests, {len(subscribed)} datarefs, last line {json.dumps(last)[:300]}...")
+print(f"monitor_rref: {requests} requests, {len(subscribed)} datarefs, {sent_replies} replies ({sent_pairs} pairs) sent + 2 odd; "
+      f"rref counters {json.dumps(rref)}; last line {json.dumps(last)[:300]}...")
 failed = [k for k, ok in checks.items() if not ok]
 if failed:
     print("FAIL:", ", ".join(failed), "\n", err)

@@ -112,6 +112,8 @@ struct SourceCounters {
   std::uint64_t drops = 0;           // lost before decoding (queue overflow, kernel buffer)
   std::uint64_t sequence_gaps = 0;   // messages missing according to a sequence counter
   std::uint64_t sequence_repeats = 0;
+  std::uint64_t values = 0;          // values its decoded messages published (valid or not)
+  std::uint64_t unknown_items = 0;   // items of a decoded message we do not read, one each (X-Plane RREF: indices outside the table)
   std::array<std::uint64_t, kDecodeErrorCount> errors_by_kind{};
 };
 
@@ -143,6 +145,7 @@ struct SourceSnapshot {
   int priority = 0;
   SourceCounters counters;
   std::optional<TimePoint> last_receive;
+  std::optional<Protocol> protocol;
 };
 
 struct TrafficSnapshot {
@@ -204,6 +207,7 @@ class StateStore {
   void count_magnetic_unconverted(SourceId source);
   void count_drops(SourceId source, std::uint64_t n);
   void count_sequence(SourceId source, std::uint64_t gaps, std::uint64_t repeats);
+  void count_values(SourceId source, std::uint64_t published, std::uint64_t unknown_items);
 
   // Not const: choosing a value's source records the choice (switch counts).
   StateSnapshot snapshot(TimePoint now);  // ValueSnapshot::freshness_limit_s: each value's limit

@@ -75,6 +75,8 @@ struct ChannelStats {
   std::uint64_t decoded = 0;    // packets handed to the decoder
   std::uint64_t requests_sent = 0;  // subscription datagrams sent (UdpEndpoint::subscribe_to)
   std::uint64_t send_errors = 0;    // ... that the kernel refused (no route, peer's port closed)
+  SourceId source = 0;              // its source in the StateStore
+  Protocol protocol = Protocol::kGdl90;
 };
 
 struct DatalinkConfig {
