@@ -24,6 +24,7 @@ add_library(svs_app STATIC
   src/replay_check.cpp
   src/recording.cpp
   src/nexrad_weather.cpp
+  src/uat_replay.cpp
   src/bench.cpp
   src/soak.cpp
   src/scenario_commands.cpp

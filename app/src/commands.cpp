@@ -17,6 +17,8 @@
 #include "svs/app/session.h"
 #include "svs/app/frame_loop.h"
 #include "svs/app/stop_signal.h"
+#include "svs/app/uat_replay.h"
+#include "svs/datalink/snapshot_json.h"
 #include "svs/datalink/discretes.h"
 #include "svs/datalink/state_store.h"
 #include "svs/display/camera.h"
@@ -209,7 +211,7 @@ int command_run(const app::Config& given) {
   auto& renderer = *session->renderer;
   if (Status s = attach_terrain(renderer, *scene, cfg); !s) return fail(s.error());
   if (Status s = attach_layers(renderer, cfg); !s) return fail(s.error());
-  auto weather = load_weather(cfg);
+  auto weather = load_weather(cfg, /*static_uat=*/false);  // --uat: a live source below
   if (!weather) return fail(weather.error());
   renderer.set_legend_font(*font);
   std::printf("svs run: %s, mesh %zu triangles (stride %d) built in %.1f ms, %lld frames at %.0f Hz, %s\n",
@@ -284,6 +286,17 @@ int command_run(const app::Config& given) {
     if (!started) return fail(started.error());
     link = std::move(*started);
   }
+  // --uat: the capture's uplinks arrive over the run, as from a FIS-B receiver.
+  std::unique_ptr<UatReplay> uat;
+  if (!cfg.uat_file.empty()) {
+    auto opened = UatReplay::open(cfg.uat_file, cfg.uat_rate_hz, store);
+    if (!opened) return fail(opened.error());
+    uat = std::move(*opened);
+    const UatReplay::Progress& p = uat->progress();
+    std::printf("svs run: replaying %s as a FIS-B receiver: %llu uplinks over %.1f s (%s)\n", cfg.uat_file.c_str(),
+                static_cast<unsigned long long>(p.uplinks), p.duration_s,
+                p.timed ? "the capture's reception times" : "no times in the capture: uat_rate_hz");
+  }
   display::FrameClock clock(cfg.run.rate_hz);
 
   // One warm-up frame outside the clock: Mesa compiles shader variants and
@@ -292,6 +305,7 @@ int command_run(const app::Config& given) {
 
   std::optional<datalink::Position> previous_fix;
   double previous_fix_t_s = 0.0;
+  const TimePoint run_start = Clock::now();
   for (std::int64_t k = 0; k < cfg.run.frames && stop_requested() == 0; ++k) {
     const TimePoint start = clock.begin_frame();
     // The simulator stands in for the datalink here: it publishes into the
@@ -333,6 +347,7 @@ int command_run(const app::Config& given) {
       store.publish_position({cfg.camera.lat_deg, cfg.camera.lon_deg, cfg.camera.altitude_ft_msl}, start, Clock::now());
       store.publish_attitude({cfg.camera.heading_deg, cfg.camera.pitch_deg, cfg.camera.roll_deg}, start, Clock::now());
     }
+    if (uat) uat->feed(seconds_between(run_start, start), Clock::now());  // in real time, as a receiver
     const datalink::OwnshipSnapshot snap = store.snapshot(Clock::now());
     if (discretes) {
       auto inputs = discretes->poll(Clock::now());
@@ -411,6 +426,15 @@ int command_run(const app::Config& given) {
 
   const display::FrameSummary summary = clock.summary();
   std::printf("svs run: %s\n", display::format_summary(summary).c_str());
+  const datalink::StateSnapshot final_state = store.snapshot(Clock::now());
+  if (uat) {
+    const UatReplay::Progress& p = uat->progress();
+    const datalink::SourceCounters& c = final_state.sources[uat->source()].counters;
+    std::printf("svs run: %s: %llu of %llu uplinks received, %llu messages, %llu errors, %zu NEXRAD blocks held\n",
+                cfg.uat_file.c_str(), static_cast<unsigned long long>(p.fed_uplinks), static_cast<unsigned long long>(p.uplinks),
+                static_cast<unsigned long long>(c.messages), static_cast<unsigned long long>(c.decode_errors),
+                final_state.nexrad ? final_state.nexrad->size() : std::size_t{0});
+  }
   if (loop.frames_outside_terrain() > 0) {
     std::printf("svs run: %llu frames outside the terrain database (TERRAIN UNAVAILABLE)\n",
                 static_cast<unsigned long long>(loop.frames_outside_terrain()));
@@ -450,7 +474,11 @@ int command_run(const app::Config& given) {
                               ", \"gl\": " + display::json_string(session->platform->gl_description()) + ", " +
                               numbers + ", \"dem\": " + display::json_string(scene->dem.source) +
                               ", \"degrade\": {\"enabled\": " + (cfg.degrade.enabled ? "true" : "false") +
-                              ", \"final_level\": " + std::to_string(loop.degrade().level()) + ", \"events\": " + events + "}}";
+                              ", \"final_level\": " + std::to_string(loop.degrade().level()) + ", \"events\": " + events +
+                              "}, \"datalink\": " +
+                              datalink::snapshot_to_json(final_state, summary.wall_s,
+                                                         link ? link->stats() : std::vector<datalink::ChannelStats>{}) +
+                              "}";
   const std::string json_path = (std::filesystem::path(cfg.run.output_dir) / cfg.run.timing_json).string();
   if (Status s = display::write_timing_json(json_path, summary, clock.records(), context); !s) return fail(s.error());
   std::printf("svs run: timing written to %s\n", json_path.c_str());

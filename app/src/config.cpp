@@ -511,8 +511,12 @@ void add_weather_fields(std::vector<ConfigField>& f) {
   f.push_back(text("weather", "file", "weather", "weather to show: a .svwx file from `svs weather` (render, run, gallery)",
                    [](auto& c) -> auto& { return c.weather_file; }));
   f.push_back(text("weather", "uat_file", "uat",
-                   "a dump978 or Stratux capture (.txt or .txt.gz): its FIS-B NEXRAD blocks drawn as the weather, around the camera",
+                   "a dump978 or Stratux capture (.txt or .txt.gz): its FIS-B NEXRAD blocks drawn as the weather, around the "
+                   "camera (render, gallery: all of it; run: replayed as a live receiver, paced by the capture's times)",
                    [](auto& c) -> auto& { return c.uat_file; }));
+  f.push_back(number("weather", "uat_rate_hz", "uat-rate", 0.001, 100000.0,
+                     "svs run --uat: uplinks per second for a capture without reception times (UAT sends one a second)",
+                     [](auto& c) -> auto& { return c.uat_rate_hz; }));
   f.push_back(boolean("weather", "enabled", "", "weather layers (drawn once weather data is set)",
                       [w](auto& c) -> auto& { return w(c).enabled; }));
   f.push_back(boolean("weather", "intrinsic", "", "colour the terrain by the weather value",

@@ -32,9 +32,10 @@ symbology::Overlay pfd_overlay(const display::Camera& camera, const symbology::P
   return symbology::make_pfd_overlay(state, view, font);
 }
 
-Result<sim::WeatherProducts> load_weather(const Config& cfg) {
+Result<sim::WeatherProducts> load_weather(const Config& cfg, bool static_uat) {
   if (!cfg.uat_file.empty()) {
     if (!cfg.weather_file.empty()) return make_error(ErrorCode::kConfig, "weather: give file or uat_file, not both");
+    if (!static_uat) return sim::WeatherProducts{};
     auto cap = read_uat_capture(cfg.uat_file);
     if (!cap) return cap.error();
     if (cap->bad_lines > 0) spdlog::warn("{}: {} malformed lines, the first {}", cfg.uat_file, cap->bad_lines, cap->first_error);

@@ -1,6 +1,7 @@
 #include "svs/app/nexrad_weather.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cerrno>
 #include <cstring>
@@ -106,36 +107,72 @@ NexradWeather nexrad_weather(const std::map<std::uint32_t, datalink::NexradBlock
   return out;
 }
 
-Result<UatCapture> read_uat_capture(const std::string& path) {
+namespace {
+
+// dump978-fa's ";t=1614459123.456;" reception time (Unix seconds).
+std::optional<double> trailer_time(std::string_view line) {
+  for (std::size_t at = line.find(";t="); at != std::string_view::npos; at = line.find(";t=", at + 1)) {
+    const std::string_view rest = line.substr(at + 3);
+    double t = 0.0;
+    const auto r = std::from_chars(rest.data(), rest.data() + rest.size(), t);
+    if (r.ec == std::errc() && (r.ptr == rest.data() + rest.size() || *r.ptr == ';') && std::isfinite(t)) return t;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<UatLines> read_uat_lines(const std::string& path) {
   // zlib reads plain and gzip-compressed captures alike (dump978 samples come as .txt.gz).
   gzFile f = gzopen(path.c_str(), "rb");
   if (!f) return make_error(ErrorCode::kIo, "--uat: cannot read " + path + ": " + std::strerror(errno));
-  UatCapture cap;
+  UatLines out;
   std::vector<char> buf(1 << 16);
   while (gzgets(f, buf.data(), static_cast<int>(buf.size())) != nullptr) {
-    ++cap.lines;
+    ++out.total_lines;
     std::string_view v(buf.data());
     while (!v.empty() && (v.back() == '\n' || v.back() == '\r' || v.back() == ' ')) v.remove_suffix(1);
     if (v.empty() || v.front() == '#') continue;
+    std::optional<double> t = trailer_time(v);
     // A Stratux log puts "TIME," before the dump978 line.
     if (v.front() != '+' && v.front() != '-') {
       const auto comma = v.find(',');
-      if (comma != std::string_view::npos) v.remove_prefix(comma + 1);
+      if (comma != std::string_view::npos) {
+        double prefix = 0.0;
+        const auto r = std::from_chars(v.data(), v.data() + comma, prefix);
+        if (!t && r.ec == std::errc() && r.ptr == v.data() + comma && std::isfinite(prefix)) t = prefix;
+        v.remove_prefix(comma + 1);
+      }
     }
+    out.lines.push_back(UatLine{out.total_lines, t, datalink::dump978_parse_line(v)});
+  }
+  int err = Z_OK;
+  const char* msg = gzerror(f, &err);
+  const std::string why = msg ? msg : "";
+  gzclose(f);
+  if (err != Z_OK && err != Z_STREAM_END) return make_error(ErrorCode::kIo, "--uat: read error in " + path + ": " + why);
+  return out;
+}
+
+Result<UatCapture> read_uat_capture(const std::string& path) {
+  auto lines = read_uat_lines(path);
+  if (!lines) return lines.error();
+  UatCapture cap;
+  cap.lines = lines->total_lines;
+  for (const UatLine& line : lines->lines) {
     const auto bad = [&](const std::string& why) {
-      if (cap.bad_lines++ == 0) cap.first_error = "line " + std::to_string(cap.lines) + ": " + why;
+      if (cap.bad_lines++ == 0) cap.first_error = "line " + std::to_string(line.number) + ": " + why;
     };
-    auto parsed = datalink::dump978_parse_line(v);
-    if (!parsed) {
-      bad(parsed.error().detail);
+    if (!line.parsed) {
+      bad(line.parsed.error().detail);
       continue;
     }
-    if (!parsed->uplink) {
+    if (!line.parsed->uplink) {
       ++cap.downlinks;
       continue;
     }
     ++cap.uplinks;
-    auto nexrad = datalink::uat_uplink_nexrad(parsed->bytes);
+    auto nexrad = datalink::uat_uplink_nexrad(line.parsed->bytes);
     if (!nexrad) {
       bad(nexrad.error().detail);
       continue;
@@ -145,11 +182,6 @@ Result<UatCapture> read_uat_capture(const std::string& path) {
       ++cap.nexrad_blocks;
     }
   }
-  int err = Z_OK;
-  const char* msg = gzerror(f, &err);
-  const std::string why = msg ? msg : "";
-  gzclose(f);
-  if (err != Z_OK && err != Z_STREAM_END) return make_error(ErrorCode::kIo, "--uat: read error in " + path + ": " + why);
   return cap;
 }
 

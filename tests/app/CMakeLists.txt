@@ -1,5 +1,5 @@
 # The program's own logic: the configuration file and the interactive controls (no GL).
-svs_add_test(test_app SOURCES test_config.cpp test_interactive.cpp test_soak.cpp test_nexrad_weather.cpp test_evdev_keys.cpp
+svs_add_test(test_app SOURCES test_config.cpp test_interactive.cpp test_soak.cpp test_nexrad_weather.cpp test_uat_replay.cpp test_evdev_keys.cpp
   LIBS svs::app svs::display LABELS app)
 
 # The frame step through real GL (headless EGL) on a real DEM.
@@ -18,6 +18,17 @@ add_test(NAME Svs.ReplayStoppedBySigintWritesItsStats
           replay default --size 160x120)
 set_tests_properties(Svs.RunStoppedBySigtermWritesItsTiming Svs.ReplayStoppedBySigintWritesItsStats
   PROPERTIES LABELS cli TIMEOUT 120)
+
+# svs run --uat: the shared dump978 capture replayed as a live, paced FIS-B source
+# (skipped, 77, without ../shared unless on CI).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Svs.RunReplaysAUatCaptureAsALiveSource
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_uat_replay.py $<TARGET_FILE:svs>
+            ${SVS_SHARED_DATA_DIR}/weather/fisb/dump978_sample-data.txt.gz)
+  set_tests_properties(Svs.RunReplaysAUatCaptureAsALiveSource PROPERTIES LABELS "cli;app" SKIP_RETURN_CODE 77
+    PASS_REGULAR_EXPRESSION "check_uat_replay: ok" TIMEOUT 300)
+endif()
 
 # Exclusive datalink ports (a real second process), and a full disk (RLIMIT_FSIZE)
 # under svs record and svs run.

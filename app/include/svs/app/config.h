@@ -119,6 +119,7 @@ struct Config {
   LayerFiles layers;
   std::string weather_file;  // [weather] file: a .svwx from `svs weather`; empty = no weather
   std::string uat_file;      // [weather] uat_file: a dump978 / Stratux capture whose FIS-B NEXRAD is drawn
+  double uat_rate_hz = 1.0;  // [weather] uat_rate_hz: svs run's pace for a capture without times (uplinks/s; UAT: 1)
   SymbologyConfig symbology;
   display::DegradeSettings degrade;  // [degrade]: the frame-budget degrade policy (svs run, svs bench)
   std::string render_output = "svs-render.png";  // `svs render` output image

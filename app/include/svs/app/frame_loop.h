@@ -163,7 +163,8 @@ struct EyePlacement {
 EyePlacement place_eye_over_terrain(const terrain::DemGrid& dem, const display::AircraftPose& pose);
 
 // The [weather] file's products (none configured: empty). Errors name the file.
-Result<sim::WeatherProducts> load_weather(const Config& cfg);
+// static_uat false: a uat_file is not drawn from here (svs run replays it as a live source, uat_replay.h).
+Result<sim::WeatherProducts> load_weather(const Config& cfg, bool static_uat = true);
 
 // The PFD of a one-frame tool: the configured pose is all it knows (attitude,
 // heading, altitude, position valid; everything else never received).

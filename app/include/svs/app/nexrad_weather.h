@@ -47,6 +47,21 @@ struct NexradWeather {
 // where the column reaches 40 dBZ (sim::extract_hazard_cells).
 NexradWeather nexrad_weather(const std::map<std::uint32_t, datalink::NexradBlock>& blocks, const NexradGridOptions& options);
 
+// One line of a dump978 / Stratux capture as read: its number in the file, its
+// time when it carries one (dump978-fa's ";t=SECONDS;" trailer, else a Stratux
+// "TIME," prefix that is a number of seconds), and what it parsed to.
+struct UatLine {
+  std::uint64_t number = 0;
+  std::optional<double> t_s;
+  datalink::Decoded<datalink::Dump978Line> parsed;
+};
+struct UatLines {
+  std::vector<UatLine> lines;     // blank lines and '#' comments left out
+  std::uint64_t total_lines = 0;  // every line of the file
+};
+// Plain or gzip-compressed; only a read error fails it (a bad line is a line that did not parse).
+Result<UatLines> read_uat_lines(const std::string& path);
+
 // Every NEXRAD block of a dump978 capture (one '+' uplink per line, hex) or a
 // Stratux log (the same lines after a "TIME," prefix); malformed lines are
 // counted, not fatal. Later blocks replace earlier ones of the same key.
