@@ -64,10 +64,11 @@ mkdir -p "$J/aircraft/c172p" "$J/systems"
 for f in "$FG_ROOT"/Aircraft/c172p/*; do ln -s "$f" "$J/aircraft/c172p/"; done
 rm "$J/aircraft/c172p/c172p.xml"
 # FlightGear's c172p reads ~90 properties FlightGear provides: declare them first.
-sed 's|    <system file="bushkit"/>|    <system file="svs-fg-props"/>\n    <system file="bushkit"/>|' \
+# Then the approach autopilot (sim/flightgear/jsbsim/svs-approach-ap.xml).
+sed 's|    <system file="bushkit"/>|    <system file="svs-fg-props"/>\n    <system file="svs-approach-ap"/>\n    <system file="bushkit"/>|' \
   "$FG_ROOT/Aircraft/c172p/c172p.xml" >"$J/aircraft/c172p/c172p.xml"
 for f in "$FG_ROOT"/Aircraft/Generic/JSBSim/Systems/*; do ln -s "$f" "$J/systems/"; done
-cp sim/flightgear/jsbsim/svs-fg-props.xml "$J/systems/"
+cp sim/flightgear/jsbsim/svs-fg-props.xml sim/flightgear/jsbsim/svs-approach-ap.xml "$J/systems/"
 cp sim/flightgear/jsbsim/init.xml "$J/aircraft/c172p/init.xml"
 cp sim/flightgear/jsbsim/script.xml sim/flightgear/jsbsim/output-native-fdm.xml sim/flightgear/jsbsim/output-truth-csv.xml "$J/"
 if python3 scripts/flightgear_e2e.py jsbsim --capture "$OUT/jsbsim.cap" --log "$OUT/jsbsim.log" --fly-s 40 --jsbsim-cwd "$J" -- \

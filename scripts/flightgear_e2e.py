@@ -290,6 +290,24 @@ JSBSIM_TRUTH = {
 }
 
 
+def steadiness(rows):
+    """How steady JSBSim's approach was (sim/flightgear/jsbsim/script.xml): the
+    spread of roll, pitch, vertical speed and airspeed over its own CSV rows.
+    Steady: |roll| < 3 deg, pitch within 2.5 deg, vertical speed within 300
+    ft/min, airspeed within 10 kt, a descent throughout."""
+    def col(name):
+        return [r[name] for r in rows if name in r]
+    roll, pitch = col("attitude/phi-deg"), col("attitude/theta-deg")
+    vs = [v * 60 for v in col("velocities/h-dot-fps")]
+    cas = col("velocities/vc-kts")
+    if not (roll and pitch and vs and cas):
+        return False, "no attitude / speed columns"
+    ok = (max(abs(v) for v in roll) < 3 and max(pitch) - min(pitch) < 2.5 and max(vs) - min(vs) < 300
+          and max(cas) - min(cas) < 10 and max(vs) < 0)
+    return ok, ("roll %.2f..%.2f deg, pitch %.2f..%.2f deg, vertical speed %.0f..%.0f ft/min, CAS %.1f..%.1f kt over %d rows"
+                % (min(roll), max(roll), min(pitch), max(pitch), min(vs), max(vs), min(cas), max(cas), len(rows)))
+
+
 def compare_jsbsim(a):
     import csv
     rows = []
@@ -321,7 +339,10 @@ def compare_jsbsim(a):
             worst[k] = max(worst.get(k, 0.0), abs(e))
     print("jsbsim fgfs-native (%d datagrams): max |error| %s" % (len(frames), "; ".join(
         "%s %.4g%s" % (k, v, " m" if k in ("lat_deg", "lon_deg") else "") for k, v in worst.items())))
-    ok = bool(frames) and all(s["decode_errors"] == 0 for s in summary) and worst.get("lat_deg", 1e9) < 1 and worst.get("lon_deg", 1e9) < 1
+    steady, how = steadiness(rows)
+    print("jsbsim approach: %s (%s)" % ("steady" if steady else "NOT steady", how))
+    ok = (bool(frames) and all(s["decode_errors"] == 0 for s in summary) and worst.get("lat_deg", 1e9) < 1
+          and worst.get("lon_deg", 1e9) < 1 and steady)
     print("jsbsim-e2e: %s" % ("ok" if ok else "FAILED"))
     return 0 if ok else 1
 

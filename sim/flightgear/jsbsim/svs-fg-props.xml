@@ -1,6 +1,11 @@
 <?xml version="1.0"?>
 <system name="svs-fg-props">
-  <!-- properties FlightGear provides that the c172p model reads (JSBSim alone has none) -->
+  <!-- properties FlightGear provides that the c172p model reads (JSBSim alone has none).
+       The flight controls among them are at FlightGear's defaults (0): rudder, rudder
+       trim (yaw-trim-cockpit), flaps and their motor, water rudder. At 1 (full rudder
+       and rudder trim, full flaps) the aircraft flew with 18 deg of sideslip and
+       JSBSim could not trim it. The engine does not run without FlightGear (its
+       magnetos and fuel come from FlightGear's systems): the approach is power-off. -->
   <property value="0">bushkit</property>
   <property value="1">/controls/engines/active-engine</property>
   <property value="1">/controls/gear/gear-down</property>
@@ -77,18 +82,18 @@
   <property value="0">/sim/model/c172p/securing/pitot-cover-visible</property>
   <property value="1">/position/latitude-deg</property>
   <property value="1">/position/longitude-deg</property>
-  <property value="1">fcs/yaw-trim-cockpit</property>
+  <property value="0">fcs/yaw-trim-cockpit</property>
   <property value="1">/gear/gear[0]/compression-norm</property>
-  <property value="1">/controls/flight/rudder</property>
-  <property value="1">/systems/electrical/outputs/flaps</property>
-  <property value="1">/controls/flight/flaps</property>
+  <property value="0">/controls/flight/rudder</property>
+  <property value="0">/systems/electrical/outputs/flaps</property>
+  <property value="0">/controls/flight/flaps</property>
   <property value="1">/controls/engines/current-engine/throttle</property>
   <property value="1">/controls/engines/engine/primer</property>
   <property value="1">/controls/engines/engine/use-primer</property>
   <property value="1">/engines/engine[0]/oil-temperature-degf</property>
   <property value="1">/engines/engine[1]/oil-temperature-degf</property>
   <property value="1">/sim/model/c172p/hydraulics/hydraulic-pump</property>
-  <property value="1">/controls/gear/water-rudder</property>
+  <property value="0">/controls/gear/water-rudder</property>
   <property value="1">/sim/model/door-positions/leftDoor/position-norm-effective</property>
   <property value="1">/sim/model/door-positions/rightDoor/position-norm-effective</property>
   <property value="1">/sim/model/door-positions/baggageDoor/position-norm-effective</property>
