@@ -75,6 +75,8 @@ struct ChannelStats {
   std::uint64_t decoded = 0;    // packets handed to the decoder
   std::uint64_t requests_sent = 0;  // subscription datagrams sent (UdpEndpoint::subscribe_to)
   std::uint64_t send_errors = 0;    // ... that the kernel refused (no route, peer's port closed)
+  SourceId source = 0;              // its source in the StateStore
+  Protocol protocol = Protocol::kGdl90;
 };
 
 struct DatalinkConfig {
@@ -124,6 +126,31 @@ class UdpSender {
   UdpSender(int fd, std::vector<std::uint8_t> addr) : fd_(fd), addr_(std::move(addr)) {}
   int fd_ = -1;
   std::vector<std::uint8_t> addr_;  // sockaddr bytes
+};
+
+// A bound UDP socket that receives datagrams and answers their senders: the
+// simulator's stand-in for X-Plane's receive port (49000), which takes RREF
+// subscriptions and sends the replies back to the port each came from.
+class UdpSocket {
+ public:
+  // bind_address "::" (every IPv6 and IPv4 address), "0.0.0.0", "127.0.0.1", ...; port 0: ephemeral.
+  static Result<UdpSocket> bind(const std::string& bind_address, std::uint16_t port);
+  UdpSocket(UdpSocket&& other) noexcept;
+  UdpSocket& operator=(UdpSocket&& other) noexcept;
+  ~UdpSocket();
+
+  struct Datagram {
+    std::vector<std::uint8_t> bytes;
+    UdpPeer from;  // numeric; an IPv4 sender on a dual-stack socket as IPv4
+  };
+  // The next waiting datagram, without blocking; nullopt when none is waiting.
+  std::optional<Datagram> receive();
+  Status send_to(const UdpPeer& to, std::span<const std::uint8_t> bytes);
+  std::uint16_t port() const;  // as bound
+
+ private:
+  explicit UdpSocket(int fd) : fd_(fd) {}
+  int fd_ = -1;
 };
 
 // A SocketCAN raw sender (the simulator's CAN transmitters). Other sockets on
