@@ -839,6 +839,16 @@ std::vector<ConfigField> make_fields() {
                                             {"reduced", symbology::Declutter::kReduced},
                                             {"minimal", symbology::Declutter::kMinimal}},
                                            [](auto& c) -> auto& { return c.symbology.declutter; }));
+  f.push_back(number("symbology", "minimums_ft", "minimums", 0.0, 2500.0,
+                     "radio minimums (decision height), feet above the ground: MIN under the radio height, MINIMUMS at or "
+                     "below it; 0 = none",
+                     [](auto& c) -> auto& { return c.symbology.minimums_ft; }));
+  f.push_back(choice<symbology::BaroUnits>("symbology", "baro_units", "baro-units", "how the baro setting reads",
+                                           {{"hpa", symbology::BaroUnits::kHpa}, {"inhg", symbology::BaroUnits::kInHg}},
+                                           [](auto& c) -> auto& { return c.symbology.baro_units; }));
+  f.push_back(number("symbology", "transition_altitude_ft", "", 0.0, 60000.0,
+                     "at or above it the standard setting (1013.25 hPa, 29.92 inHg) reads STD",
+                     [](auto& c) -> auto& { return c.symbology.transition_altitude_ft; }));
   f.push_back(text("render", "output", "output", "image written by `svs render`",
                    [](auto& c) -> auto& { return c.render_output; }));
   return f;

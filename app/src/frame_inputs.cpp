@@ -32,6 +32,8 @@ symbology::PfdState pfd_state_from(const datalink::StateSnapshot& snap) {
   s.baro_hpa = value(snap[ValueId::kBaroSetting]);
   s.vs_fpm = value(snap[ValueId::kVerticalSpeed]);
   s.radar_alt_ft = value(snap[ValueId::kRadioHeight]);
+  // Never received: no radio altimeter (many aircraft have none), not a failure.
+  s.radar_altimeter_fitted = snap[ValueId::kRadioHeight].quality != datalink::Quality::kNeverReceived;
   s.ground_speed_kt = value(snap[ValueId::kGroundSpeed]);
   s.track_deg = value(snap[ValueId::kTrack]);
   s.position = to_validity(snap.position.quality);
@@ -56,6 +58,9 @@ void add_display_state(symbology::PfdState& s, const DisplayState& display) {
   s.declutter = display.unusual_attitude ? symbology::Declutter::kMinimal : display.declutter;
   s.declutter_auto = display.unusual_attitude;
   s.display_degraded = display.display_degraded;
+  if (display.minimums_ft > 0.0) s.minimums_ft = display.minimums_ft;
+  s.baro_units = display.baro_units;
+  s.transition_altitude_ft = display.transition_altitude_ft;
   s.terrain_unavailable = display.coverage.gap || display.outside_terrain;
   if (display.coverage.gap) {
     s.terrain_gap_px =

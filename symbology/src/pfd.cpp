@@ -125,6 +125,16 @@ Point conformal(const PfdView& v, const PfdLayout& l, double pitch_deg, double r
 
 bool show(const PfdState& s, PfdSymbol symbol) { return shown(symbol, s.declutter); }
 
+std::string baro_text(const PfdState& s) {
+  // The standard setting above the transition altitude reads STD (flight levels).
+  if (std::abs(s.baro_hpa.value - kStandardBaroHpa) < 0.05 && s.altitude_ft.good() &&
+      s.altitude_ft.value >= s.transition_altitude_ft) {
+    return "STD";
+  }
+  if (s.baro_units == BaroUnits::kInHg) return format("%.2f IN", s.baro_hpa.value / kHpaPerInHg);
+  return format("%.0f HPA", s.baro_hpa.value);
+}
+
 // The parts of segment s outside every box (each box removes the interval of
 // the segment's parameter inside it).
 std::vector<Segment> outside_boxes(const Segment& s, std::initializer_list<Box> boxes) {
@@ -607,7 +617,8 @@ PfdLayout pfd_layout(const PfdView& view) {
   l.altitude_tape = {cx + 320.0f * u, cy - 200.0f * u, cx + 420.0f * u, cy + 200.0f * u};
   l.vs_scale = {cx + 428.0f * u, cy - 150.0f * u, cx + 478.0f * u, cy + 150.0f * u};
   l.attitude = {cx - 310.0f * u, cy - 230.0f * u, cx + 300.0f * u, cy + 230.0f * u};
-  l.radar_altitude = {cx - 50.0f * u, cy + 135.0f * u, cx + 50.0f * u, cy + 165.0f * u};
+  // Lower right of the attitude, off the pitch ladder, near the altitude tape it belongs with.
+  l.radar_altitude = {cx + 190.0f * u, cy + 148.0f * u, cx + 280.0f * u, cy + 178.0f * u};
   // Left of the HSI, under the speed tape's column: the rose holds the centre below the attitude.
   l.svs_flag = {cx - 310.0f * u, h - 100.0f * u, cx - 100.0f * u, h - 70.0f * u};
   l.modes = {cx - 200.0f * u, 64.0f * u, cx + 200.0f * u, 106.0f * u};
@@ -792,7 +803,7 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
   }
   const float baro_y = l.altitude_tape.y1 + 16.0f * u, baro_x = (l.altitude_tape.x0 + l.altitude_tape.x1) / 2.0f;
   if (!s.baro_hpa.good()) c.text(kAmber, "BARO ----", baro_x, baro_y, Anchor::kCentre, 0.9f);  // a caution: never decluttered
-  else if (show(s, PfdSymbol::kBaroSetting)) c.text(kCyan, format("%.0f HPA", s.baro_hpa.value), baro_x, baro_y, Anchor::kCentre, 0.9f);
+  else if (show(s, PfdSymbol::kBaroSetting)) c.text(kCyan, baro_text(s), baro_x, baro_y, Anchor::kCentre, 0.9f);
 
   if (s.vs_fpm.good()) draw_vs(c, s, l);
   else c.fail_flag(l.vs_scale, flag_for("VS", s.vs_fpm.validity));
@@ -802,10 +813,20 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
     if (s.radar_alt_ft.value < kRadarAltitudeMaxFt) {
       const double ra = std::max(0.0, s.radar_alt_ft.value);
       const double shown = ra < 50.0 ? std::round(ra) : ra < 500.0 ? std::round(ra / 5.0) * 5.0 : std::round(ra / 10.0) * 10.0;
-      c.text(kGreen, format("%.0f", shown), ra_x, ra_y, Anchor::kCentre, 1.2f);
+      // At or below the minimums the height turns amber and MINIMUMS is called above it.
+      const bool at_minimums = s.minimums_ft && ra <= *s.minimums_ft;
+      c.text(at_minimums ? kAmber : kGreen, format("%.0f", shown), ra_x, ra_y, Anchor::kCentre, 1.2f);
+      c.text(kWhite, "RA", l.radar_altitude.x0 - 12.0f * u, ra_y, Anchor::kCentre, 0.7f);
+      if (at_minimums) c.text(kAmber, "MINIMUMS", ra_x, l.radar_altitude.y0 - 12.0f * u, Anchor::kCentre, 0.8f);
     }
   } else if (s.radar_alt_ft.validity == Validity::kStale) {
     c.flag("RA STALE", kAmber, ra_x, ra_y, 0.9f);
+  } else if (s.radar_altimeter_fitted) {
+    c.flag("RA FAIL", kAmber, ra_x, ra_y, 0.9f);  // one that was there has gone; none fitted shows nothing
+  }
+  // The pilot's radio minimums (cyan, a pilot-set reference like the baro setting), under the height.
+  if (s.minimums_ft) {
+    c.text(kCyan, format("MIN %.0f", *s.minimums_ft), ra_x, l.radar_altitude.y1 + 12.0f * u, Anchor::kCentre, 0.7f);
   }
 
   if (s.position != Validity::kValid) {

@@ -2,6 +2,8 @@
 
 #include "svs/app/config.h"
 #include "svs/app/datalink_options.h"
+#include "svs/app/frame_inputs.h"
+#include "svs/datalink/state_store.h"
 
 using namespace svs;
 using namespace svs::display;
@@ -217,4 +219,32 @@ TEST(Config, XPlaneAddressIsWhereXPlaneRrefEndpointsSubscribe) {
     EXPECT_NE(s.error().message.find("xplane-address: expected HOST:PORT"), std::string::npos) << s.error().message;
   }
   EXPECT_EQ(cfg.datalink.xplane_address, "[::1]:49001");  // nothing half-applied
+}
+
+// [symbology] minimums, baro units and transition altitude reach the PFD
+// state the frame draws; a radio height never received is no radio altimeter,
+// one received and then failed is a fitted one's failure (RA FAIL).
+TEST(Config, SymbologyKeysReachThePfdState) {
+  Config cfg;
+  ASSERT_TRUE(load_config_text("[symbology]\nminimums_ft = 200\nbaro_units = \"inhg\"\ntransition_altitude_ft = 5000\n",
+                               "test.toml", cfg)
+                  .ok());
+  DisplayState display;
+  display.minimums_ft = cfg.symbology.minimums_ft;
+  display.baro_units = cfg.symbology.baro_units;
+  display.transition_altitude_ft = cfg.symbology.transition_altitude_ft;
+  datalink::StateStore store;
+  const TimePoint now = Clock::now();
+  FrameInputs in = frame_inputs(store.snapshot(now), display);
+  ASSERT_TRUE(in.pfd.minimums_ft);
+  EXPECT_DOUBLE_EQ(*in.pfd.minimums_ft, 200.0);
+  EXPECT_EQ(in.pfd.baro_units, symbology::BaroUnits::kInHg);
+  EXPECT_DOUBLE_EQ(in.pfd.transition_altitude_ft, 5000.0);
+  EXPECT_FALSE(in.pfd.radar_altimeter_fitted);  // never received
+  const datalink::Sample failed(datalink::ValueId::kRadioHeight, 0.0, datalink::Quality::kFailed, now);
+  store.publish(0, {&failed, 1}, now);
+  in = frame_inputs(store.snapshot(now), display);
+  EXPECT_TRUE(in.pfd.radar_altimeter_fitted);
+  EXPECT_FALSE(in.pfd.radar_alt_ft.good());
+  EXPECT_FALSE(load_config_text("[symbology]\nbaro_units = \"mmhg\"\n", "test.toml", cfg).ok());
 }

@@ -538,3 +538,48 @@ TEST(PfdFlightPath, FpmBeyondTheAttitudeAreaIsPinnedGhostedAtItsEdge) {
   s.ground_speed_kt = valid(20.0);  // below the FPM's speed: neither
   EXPECT_FALSE(pinned_flight_path_marker(s, view()).has_value());
 }
+
+TEST(PfdRadarAltitude, LabelledMinimumsCalledAndAFittedOneFlaggedWhenItFails) {
+  const PfdLayout l = pfd_layout(view());
+  const Rgba green{0.2f, 1.0f, 0.3f, 1.0f}, white{1.0f, 1.0f, 1.0f, 1.0f}, cyan{0.2f, 0.9f, 1.0f, 1.0f};
+  PfdState s = level_flight();
+  s.radar_alt_ft = valid(450.0);
+  s.radar_altimeter_fitted = true;
+  s.minimums_ft = 200.0;
+  const Box label{l.radar_altitude.x0 - 30.0f, l.radar_altitude.y0, l.radar_altitude.x0, l.radar_altitude.y1};
+  const Box below{l.radar_altitude.x0 - 20.0f, l.radar_altitude.y1, l.radar_altitude.x1 + 20.0f, l.radar_altitude.y1 + 24.0f};
+  const Box above{l.radar_altitude.x0 - 30.0f, l.radar_altitude.y0 - 24.0f, l.radar_altitude.x1 + 30.0f, l.radar_altitude.y0};
+  Overlay o = make_pfd_overlay(s, view(), font());
+  EXPECT_EQ(glyphs_in(o, l.radar_altitude, &green), 3u);  // "450"
+  EXPECT_EQ(glyphs_in(o, label, &white), 2u);              // "RA"
+  EXPECT_EQ(glyphs_in(o, below, &cyan), 6u);               // "MIN200"
+  EXPECT_EQ(glyphs_in(o, above, &kAmber), 0u);
+  // The pitch ladder's lines stay clear of it (the ladder spans ±90 px of the centre).
+  EXPECT_GT(l.radar_altitude.x0, l.centre.x + 100.0f);
+  s.radar_alt_ft = valid(195.0);  // at the minimums: amber digits and MINIMUMS
+  o = make_pfd_overlay(s, view(), font());
+  EXPECT_EQ(glyphs_in(o, l.radar_altitude, &green), 0u);
+  EXPECT_EQ(glyphs_in(o, l.radar_altitude, &kAmber), 3u);
+  EXPECT_EQ(glyphs_in(o, above, &kAmber), 8u);  // "MINIMUMS"
+  s.radar_alt_ft.validity = Validity::kFailed;  // a fitted one fails: RA FAIL
+  EXPECT_GE(glyphs_in(make_pfd_overlay(s, view(), font()), l.radar_altitude, &kAmber), 6u);
+  s.radar_altimeter_fitted = false;  // none fitted: nothing
+  EXPECT_EQ(glyphs_in(make_pfd_overlay(s, view(), font()), l.radar_altitude, &kAmber), 0u);
+}
+
+TEST(PfdBaro, HectopascalsInchesAndStdAboveTheTransitionAltitude) {
+  const PfdLayout l = pfd_layout(view());
+  const Box baro{l.altitude_tape.x0 - 20.0f, l.altitude_tape.y1, l.altitude_tape.x1 + 20.0f, l.altitude_tape.y1 + 32.0f};
+  const Rgba cyan{0.2f, 0.9f, 1.0f, 1.0f};
+  PfdState s = level_flight();  // 1013 hPa at 6000 ft
+  EXPECT_EQ(glyphs_in(make_pfd_overlay(s, view(), font()), baro, &cyan), 7u);  // "1013HPA"
+  s.baro_units = BaroUnits::kInHg;
+  s.baro_hpa = valid(1016.0);
+  EXPECT_EQ(glyphs_in(make_pfd_overlay(s, view(), font()), baro, &cyan), 7u);  // "30.00IN": 1016 hPa / 33.8639
+  s.baro_hpa = valid(kStandardBaroHpa);
+  EXPECT_EQ(glyphs_in(make_pfd_overlay(s, view(), font()), baro, &cyan), 7u);  // below the transition: "29.92IN"
+  s.altitude_ft = valid(21000.0);
+  EXPECT_EQ(glyphs_in(make_pfd_overlay(s, view(), font()), baro, &cyan), 3u);  // "STD"
+  s.baro_hpa = valid(1013.0);  // not the standard setting: still a number at FL210's height
+  EXPECT_EQ(glyphs_in(make_pfd_overlay(s, view(), font()), baro, &cyan), 7u);
+}

@@ -17,6 +17,7 @@
 #include "svs/display/display_health.h"
 #include "svs/display/render_settings.h"
 #include "svs/symbology/declutter.h"
+#include "svs/symbology/pfd.h"
 
 namespace svs::app {
 
@@ -72,6 +73,9 @@ struct DisplayConfig {
 
 struct SymbologyConfig {
   symbology::Declutter declutter = symbology::Declutter::kFull;
+  double minimums_ft = 0.0;  // radio minimums (decision height); 0 = none set
+  symbology::BaroUnits baro_units = symbology::BaroUnits::kHpa;
+  double transition_altitude_ft = 18000.0;
 };
 
 // The live datalink of `svs run`: receive endpoints, as `svs monitor` takes them.

@@ -31,6 +31,9 @@ struct DisplayState {
   bool outside_terrain = false;       // the aircraft has left the terrain database (no mesh around it)
   bool below_terrain = false;         // the eye is under the terrain: a position/altitude fault, terrain removed
   bool display_degraded = false;      // DisplayHealth's caution
+  double minimums_ft = 0.0;           // [symbology] minimums_ft; 0 = none
+  symbology::BaroUnits baro_units = symbology::BaroUnits::kHpa;  // [symbology] baro_units
+  double transition_altitude_ft = 18000.0;                        // [symbology] transition_altitude_ft
 };
 
 // The display's state over the aircraft's (TERRAIN UNAVAILABLE, DISPLAY, declutter).

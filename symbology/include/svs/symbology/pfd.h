@@ -32,6 +32,11 @@ inline PfdValue valid(double v) { return {v, Validity::kValid}; }
 
 enum class MarkerBeacon { kNone, kOuter, kMiddle, kInner };
 
+// How the baro setting reads: hectopascals ("1013 HPA") or inches of mercury ("29.92 IN").
+enum class BaroUnits { kHpa, kInHg };
+inline constexpr double kStandardBaroHpa = 1013.25;
+inline constexpr double kHpaPerInHg = 33.8639;
+
 // Flight-mode annunciator (FMA): what the autopilot/flight director flies now
 // (green) and what it will capture next (white). Empty strings are not shown.
 struct FlightModes {
@@ -47,8 +52,12 @@ struct PfdState {
   PfdValue ias_kt, ias_trend_kt;  // IAS; trend = predicted change over 10 s
   PfdValue altitude_ft;           // ALT (MSL)
   PfdValue baro_hpa;              // BARO setting
+  BaroUnits baro_units = BaroUnits::kHpa;
+  double transition_altitude_ft = 18000.0;  // at or above it the standard setting reads STD
   PfdValue vs_fpm;                // VS
   PfdValue radar_alt_ft;          // RA (shown below 2500 ft)
+  bool radar_altimeter_fitted = false;     // a radio height has been received: its failure is RA FAIL
+  std::optional<double> minimums_ft;       // radio minimums (decision height): MIN, MINIMUMS at or below
   PfdValue ground_speed_kt;       // GPS
   PfdValue track_deg, fpa_deg;    // flight path (GPS); FPM only when all good and GS >= 30 kt
   Validity position = Validity::kFailed;  // GPS position; lost -> SVS UNAVAILABLE
