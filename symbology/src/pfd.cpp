@@ -60,16 +60,31 @@ class Canvas {
   float text_width(const std::string& s, float scale = 1.0f) const { return font_.measure(s, scale); }
   // A red X across a box and the flag naming what failed: the instrument is gone.
   // The diagonals stop at the flag's box: lines are drawn above fills.
+  // A flag wider than its box (the VS scale's) is stacked a word a line, so
+  // it stays over its own instrument and off its neighbour's readout.
   void fail_flag(const Box& b, const std::string& label) {
     const float cx = (b.x0 + b.x1) / 2.0f, cy = (b.y0 + b.y1) / 2.0f;
     const float hx = (b.x1 - b.x0) / 2.0f, hy = (b.y1 - b.y0) / 2.0f;
-    const Box f = flag_box(label, cx, cy, 1.0f);
+    Box f = flag_box(label, cx, cy, 1.0f);
+    const std::size_t space = label.find(' ');
+    const bool stacked = f.x1 - f.x0 > b.x1 - b.x0 && space != std::string::npos;
+    const std::string first = stacked ? label.substr(0, space) : label, second = stacked ? label.substr(space + 1) : "";
+    const float line_h = f.y1 - f.y0;
+    if (stacked) {
+      const Box a = flag_box(first, cx, cy - line_h / 2.0f, 0.9f), d = flag_box(second, cx, cy + line_h / 2.0f, 0.9f);
+      f = {std::min(a.x0, d.x0), a.y0, std::max(a.x1, d.x1), d.y1};
+    }
     const float t0 = std::min(1.0f, std::min((f.x1 - cx + 2.0f * unit_) / hx, (f.y1 - cy + 2.0f * unit_) / hy));
     for (float sy : {1.0f, -1.0f}) {
       line(kRed, 3.0f * unit_, {b.x0, cy - sy * hy}, {cx - t0 * hx, cy - sy * t0 * hy});
       line(kRed, 3.0f * unit_, {cx + t0 * hx, cy + sy * t0 * hy}, {b.x1, cy + sy * hy});
     }
-    flag(label, kRed, cx, cy);
+    if (!stacked) {
+      flag(label, kRed, cx, cy);
+      return;
+    }
+    flag(first, kRed, cx, cy - line_h / 2.0f, 0.9f);
+    flag(second, kRed, cx, cy + line_h / 2.0f, 0.9f);
   }
   Box flag_box(const std::string& label, float x, float y, float scale) const {
     const float w = text_width(label, scale) + 12.0f * unit_;
@@ -195,11 +210,11 @@ void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayo
   const double half_width = (l.attitude.x1 - l.attitude.x0) / 2.0;
   // The zero-pitch line across the whole display at any roll (the usual
   // practice), broken where the tapes are: lines draw above fills, and a line
-  // through the digits would hide them.
+  // through the digits would hide them (the heading tape's too, at steep pitch).
   const double half_diagonal = std::hypot(v.width_px, v.height_px) / 2.0;
   for (const Segment& seg : outside_boxes({conformal(v, l, pitch, roll, 0.0, -half_diagonal),
                                            conformal(v, l, pitch, roll, 0.0, half_diagonal)},
-                                          {l.speed_tape, l.altitude_tape, l.vs_scale})) {
+                                          {l.speed_tape, l.altitude_tape, l.vs_scale, l.heading_tape})) {
     c.line(kWhite, 2.0f * u, seg.a, seg.b);
   }
 

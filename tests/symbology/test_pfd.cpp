@@ -583,3 +583,18 @@ TEST(PfdBaro, HectopascalsInchesAndStdAboveTheTransitionAltitude) {
   s.baro_hpa = valid(1013.0);  // not the standard setting: still a number at FL210's height
   EXPECT_EQ(glyphs_in(make_pfd_overlay(s, view(), font()), baro, &cyan), 7u);
 }
+
+TEST(Pfd, VsFailFlagStaysOverItsScaleOffTheAltitudeReadout) {
+  PfdState s = level_flight();
+  s.vs_fpm.validity = Validity::kFailed;
+  const PfdLayout l = pfd_layout(view());
+  const Overlay o = make_pfd_overlay(s, view(), font());
+  const Rgba red{1.0f, 0.1f, 0.1f, 1.0f};
+  EXPECT_TRUE(red_cross_over(o, l.vs_scale));
+  EXPECT_EQ(glyphs_in(o, l.vs_scale, &red), 6u);  // "VS" over "FAIL"
+  // Every red glyph (and so its flag box) clear of the altitude tape's readout column.
+  for (const auto& t : o.texts) {
+    if (t.rgba != red) continue;
+    for (const auto& q : t.quads) EXPECT_GT(q.x0, l.altitude_tape.x1);
+  }
+}
