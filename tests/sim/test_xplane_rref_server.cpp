@@ -202,7 +202,8 @@ TEST(XPlaneRrefServer, TheDisplaysRrefClientDecodesTheSimulatedFlightOverLoopbac
   EXPECT_EQ(compared, 400);
   EXPECT_LT(worst_position_m, 1.0) << "float32 latitude/longitude: about 1 m at most (docs/protocols/xplane.md)";
   EXPECT_LT(worst_attitude_deg, 1e-4);
-  const auto& src = store.snapshot(Clock::now()).sources[(*link)->sources()[0]].counters;
+  const datalink::StateSnapshot snap = store.snapshot(Clock::now());  // kept: src refers into it
+  const auto& src = snap.sources[(*link)->sources()[0]].counters;
   EXPECT_EQ(src.decode_errors, 0u);
   EXPECT_EQ(src.messages, server.counters().replies);
 
