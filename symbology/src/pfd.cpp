@@ -462,6 +462,15 @@ void draw_heading(Canvas& c, const PfdState& s, const PfdLayout& l) {
   c.text(kWhite, readout, cx, (box.y0 + box.y1) / 2.0f, Anchor::kCentre);
 }
 
+// One dot of the HSI's CDI, as a share of the rose's radius.
+constexpr float kCdiDotOfRadius = 0.22f;
+
+// How far the CDI bar sits across the course, pixels (right of the course positive).
+float cdi_offset_px(double localizer_dots, const PfdLayout& l) {
+  return static_cast<float>(std::clamp(localizer_dots, -kDeviationLimitDots, kDeviationLimitDots)) * kCdiDotOfRadius *
+         l.hsi_radius_px;
+}
+
 Point hsi_point_at(const PfdLayout& l, double relative_deg, float r) {
   const double a = relative_deg * units::kDeg;
   return {l.hsi_centre.x + r * static_cast<float>(std::sin(a)), l.hsi_centre.y - r * static_cast<float>(std::cos(a))};
@@ -514,7 +523,7 @@ void draw_hsi(Canvas& c, const PfdState& s, const PfdLayout& l) {
     const double a = rel * units::kDeg;
     const Point along{static_cast<float>(std::sin(a)), static_cast<float>(-std::cos(a))};
     const Point across{-along.y, along.x};  // to the right of the course
-    const float dot = 0.22f * r, half = 0.32f * r;
+    const float dot = kCdiDotOfRadius * r, half = 0.32f * r;
     const auto at = [&](float s_along, float s_across) {
       return Point{o.x + along.x * s_along + across.x * s_across, o.y + along.y * s_along + across.y * s_across};
     };
@@ -526,8 +535,7 @@ void draw_hsi(Canvas& c, const PfdState& s, const PfdLayout& l) {
       c.outline(kWhite, 1.5f * u, {d.x - 2.5f * u, d.y - 2.5f * u, d.x + 2.5f * u, d.y + 2.5f * u});
     }
     if (s.localizer_dots) {
-      const double dots = std::clamp(*s.localizer_dots, -kDeviationLimitDots, kDeviationLimitDots);
-      const float off = static_cast<float>(dots) * dot;
+      const float off = cdi_offset_px(*s.localizer_dots, l);
       c.line(kMagenta, 3.0f * u, at(-half, off), at(half, off));
     }
   }
@@ -667,31 +675,39 @@ std::vector<std::string> pfd_flags(const PfdState& s) {
   return flags;
 }
 
-std::optional<Point> flight_path_marker(const PfdState& s, const PfdView& view) {
-  if (!attitude_good(s) || !s.heading_deg.good() || !s.ground_speed_kt.good() || !s.track_deg.good() ||
-      !s.fpa_deg.good() || s.ground_speed_kt.value < kFpmMinGroundSpeedKt) {
-    return std::nullopt;
-  }
-  const PfdLayout l = pfd_layout(view);
+namespace {
+
+// Whether the values the FPM is made of are good (and the aircraft moves enough for a track).
+bool fpm_inputs_good(const PfdState& s) {
+  return attitude_good(s) && s.heading_deg.good() && s.ground_speed_kt.good() && s.track_deg.good() && s.fpa_deg.good() &&
+         s.ground_speed_kt.value >= kFpmMinGroundSpeedKt;
+}
+
+// The FPM's conformal place for a flight-path angle: drift across, the angle down the ladder.
+Point fpm_point(const PfdState& s, const PfdView& view, const PfdLayout& l, double fpa_deg) {
   const double drift = wrap180(s.track_deg.value - s.heading_deg.value);
   const double along = view.pixels_per_radian * std::tan(std::clamp(drift, -30.0, 30.0) * units::kDeg);
-  const Point p = conformal(view, l, s.pitch_deg.value, s.roll_deg.value, s.fpa_deg.value, along);
+  return conformal(view, l, s.pitch_deg.value, s.roll_deg.value, fpa_deg, along);
+}
+
+}  // namespace
+
+std::optional<Point> flight_path_marker(const PfdState& s, const PfdView& view) {
+  if (!fpm_inputs_good(s)) return std::nullopt;
+  const PfdLayout l = pfd_layout(view);
+  const Point p = fpm_point(s, view, l, s.fpa_deg.value);
   // Off the attitude area it would mislead; it is not drawn there (it is pinned at the edge instead).
   if (!l.attitude.contains(p)) return std::nullopt;
   return p;
 }
 
 std::optional<Point> pinned_flight_path_marker(const PfdState& s, const PfdView& view) {
-  if (!attitude_good(s) || !s.heading_deg.good() || !s.ground_speed_kt.good() || !s.track_deg.good() ||
-      !s.fpa_deg.good() || s.ground_speed_kt.value < kFpmMinGroundSpeedKt || flight_path_marker(s, view)) {
-    return std::nullopt;
-  }
+  if (!fpm_inputs_good(s)) return std::nullopt;
   const PfdLayout l = pfd_layout(view);
-  const double drift = wrap180(s.track_deg.value - s.heading_deg.value);
-  const double along = view.pixels_per_radian * std::tan(std::clamp(drift, -30.0, 30.0) * units::kDeg);
+  if (l.attitude.contains(fpm_point(s, view, l, s.fpa_deg.value))) return std::nullopt;  // the FPM itself is drawn
   // The flight path's elevation relative to the pitch, within ±80° so the tangent stays finite.
   const double fpa = std::clamp(s.fpa_deg.value, s.pitch_deg.value - 80.0, s.pitch_deg.value + 80.0);
-  const Point p = conformal(view, l, s.pitch_deg.value, s.roll_deg.value, fpa, along);
+  const Point p = fpm_point(s, view, l, fpa);
   // Along the line from the boresight towards it, to the attitude area's edge less the symbol's size.
   const float inset = 30.0f * l.unit;
   const float dx = p.x - l.centre.x, dy = p.y - l.centre.y;
@@ -736,8 +752,8 @@ std::optional<Point> hsi_cdi_centre(const PfdState& s, const PfdView& view) {
   if (!s.selected_course_deg || !s.localizer_dots || !s.heading_deg.good()) return std::nullopt;
   const PfdLayout l = pfd_layout(view);
   const double a = (*s.selected_course_deg - s.heading_deg.value) * units::kDeg;
-  const double off = std::clamp(*s.localizer_dots, -kDeviationLimitDots, kDeviationLimitDots) * 0.22 * l.hsi_radius_px;
-  return Point{l.hsi_centre.x + static_cast<float>(std::cos(a) * off), l.hsi_centre.y + static_cast<float>(std::sin(a) * off)};
+  const float off = cdi_offset_px(*s.localizer_dots, l);
+  return Point{l.hsi_centre.x + static_cast<float>(std::cos(a)) * off, l.hsi_centre.y + static_cast<float>(std::sin(a)) * off};
 }
 
 std::optional<Point> localizer_diamond(const PfdState& s, const PfdView& view) {
