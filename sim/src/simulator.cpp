@@ -256,11 +256,13 @@ void Simulator::emit(Stream& stream, double t, std::vector<Outgoing>& out) {
       }
       r.push_back({18, {static_cast<float>(s.aoa_deg), static_cast<float>(s.sideslip_deg), static_cast<float>(s.track_deg)}});
       if (!gps_stale && !alt_fail) {
-        const float agl = s.radio_height_ft ? static_cast<float>(*s.radio_height_ft) : -1.0f;
-        std::array<float, 8> v{static_cast<float>(s.position.lat_deg), static_cast<float>(s.position.lon_deg),
-                               static_cast<float>(s.position.altitude_ft_msl), agl};
-        if (!s.radio_height_ft) v[3] = 0.0f;
-        r.push_back({20, v});
+        // No terrain under the aircraft (off the simulator's DEM): the AGL slot
+        // carries X-Plane's "unused" marker, which the decoder leaves out, so the
+        // display shows no radio height rather than 0 ft.
+        constexpr float kXPlaneUnused = -999.0f;
+        const float agl = s.radio_height_ft ? static_cast<float>(*s.radio_height_ft) : kXPlaneUnused;
+        r.push_back({20, {static_cast<float>(s.position.lat_deg), static_cast<float>(s.position.lon_deg),
+                          static_cast<float>(s.position.altitude_ft_msl), agl}});
       } else {
         ++counters_.suppressed;
       }

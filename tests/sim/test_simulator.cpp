@@ -164,6 +164,33 @@ TEST(Simulator, EverythingItSendsDecodesCleanly) {
   EXPECT_EQ(c.messages[static_cast<std::size_t>(Protocol::kGdl90)], 20u + 20u + 100u);  // heartbeat, ownship, AHRS
 }
 
+// X-Plane DATA always has an AGL slot: with no terrain under the simulated
+// aircraft it carries X-Plane's "unused" marker (-999), so the display has no
+// radio height, not a valid 0 ft; with terrain it carries the true height.
+TEST(Simulator, XPlaneAglWithoutTerrainIsNoRadioHeight) {
+  const Scenario sc = default_scenario();
+  auto bare = Simulator::create(sc);
+  ASSERT_TRUE(bare);
+  Receiver rx(sc);
+  rx.feed((*bare)->advance_to(5.0));
+  EXPECT_EQ(rx.decode_errors(), 0u);
+  EXPECT_EQ(rx.at(5.0)[ValueId::kRadioHeight].quality, Quality::kNeverReceived);
+
+  // Ground 300 m under where the aircraft is at 5 s (the flight does not depend
+  // on the terrain): a radio height well inside the altimeter's range.
+  const double ground_m = (*bare)->state().position.altitude_ft_msl * 0.3048 - 300.0;
+  auto over_ground = Simulator::create(sc, [ground_m](double, double) -> std::optional<double> { return ground_m; });
+  ASSERT_TRUE(over_ground);
+  Receiver rx2(sc);
+  rx2.feed((*over_ground)->advance_to(5.0));
+  const auto snap = rx2.at(5.0);
+  const AircraftState& truth = (*over_ground)->state();
+  ASSERT_TRUE(truth.radio_height_ft);
+  EXPECT_NEAR(*truth.radio_height_ft, 300.0 / 0.3048, 1.0);
+  EXPECT_EQ(snap[ValueId::kRadioHeight].quality, Quality::kValid);
+  EXPECT_NEAR(snap[ValueId::kRadioHeight].value, *truth.radio_height_ft, 20.0);  // within a 20 Hz step of the descent
+}
+
 TEST(Simulator, SendsBothFlightGearFormatsThatDecodeToTheTruth) {
   Scenario sc = default_scenario();
   sc.datalink.streams = {{Protocol::kFlightGear, StreamGroup::kAll, 30.0}, {Protocol::kFlightGearNative, StreamGroup::kAll, 30.0}};
