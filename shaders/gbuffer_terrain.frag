@@ -26,7 +26,7 @@ layout(location = 2) out vec4 o_position;
 layout(location = 3) out vec4 o_material;
 layout(location = 4) out vec2 o_geo;
 
-const vec3 kUnknownTerrain = vec3(0.55, 0.35, 0.55);
+const vec3 kUnknownTerrain = vec3(0.42, 0.42, 0.42);  // neutral grey: no colour of the colour table (docs/symbology.md)
 const vec3 kWarningRed = vec3(0.85, 0.08, 0.06);
 const vec3 kCautionYellow = vec3(0.92, 0.78, 0.10);
 

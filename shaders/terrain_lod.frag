@@ -26,7 +26,7 @@ uniform int u_shadows;
 
 layout(location = 0) out vec4 o_colour;
 
-const vec3 kUnknownTerrain = vec3(0.55, 0.35, 0.55);
+const vec3 kUnknownTerrain = vec3(0.42, 0.42, 0.42);  // neutral grey: no colour of the colour table (docs/symbology.md)
 
 float horizon_sine(int i) { return i < 4 ? v_horizon_0[i] : v_horizon_1[i - 4]; }
 

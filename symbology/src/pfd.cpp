@@ -17,7 +17,9 @@ constexpr Rgba kMagenta{1.0f, 0.3f, 1.0f, 1.0f};
 constexpr Rgba kCyan{0.2f, 0.9f, 1.0f, 1.0f};
 constexpr Rgba kAmber{1.0f, 0.75f, 0.0f, 1.0f};
 constexpr Rgba kRed{1.0f, 0.1f, 0.1f, 1.0f};
-constexpr Rgba kAircraft{1.0f, 0.85f, 0.1f, 1.0f};
+constexpr Rgba kAircraftBar{0.0f, 0.0f, 0.0f, 1.0f};  // the aircraft symbol: black in a white rim
+constexpr float kAircraftBarPx = 3.5f;                  // bar width at 1024x768
+constexpr float kAircraftRimPx = 1.25f;
 constexpr Rgba kGhostGreen{0.2f, 1.0f, 0.3f, 0.45f};  // the FPM pinned at the attitude area's edge
 constexpr Rgba kTapeBackground{0.05f, 0.05f, 0.08f, 0.55f};
 constexpr Rgba kReadoutBackground{0.0f, 0.0f, 0.0f, 1.0f};
@@ -40,7 +42,10 @@ double wrap180(double deg) { return wrap360(deg + 180.0) - 180.0; }
 // Collects geometry per colour so the display draws few batches.
 class Canvas {
  public:
-  Canvas(const Font& font, float unit) : font_(font), unit_(unit) { overlay_.atlas = font.atlas(); }
+  Canvas(const Font& font, float unit) : font_(font), unit_(unit) {
+    overlay_.atlas = font.atlas();
+    overlay_.halo.width_px = std::clamp(unit, 1.0f, 2.0f);  // one to two pixels at any size
+  }
 
   void line(const Rgba& c, float width, Point a, Point b) { lines(c, width).segments.push_back({a, b}); }
   void polyline(const Rgba& c, float width, std::initializer_list<Point> pts) {
@@ -51,7 +56,12 @@ class Canvas {
     polyline(c, width, {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}, {b.x0, b.y0}});
   }
   void fill(const Rgba& c, const Box& b) { fills(c).add_rect(b.x0, b.y0, b.x1, b.y1); }
-  void triangle(const Rgba& c, Point a, Point b, Point d) { fills(c).triangles.insert(fills(c).triangles.end(), {a, b, d}); }
+  // A filled symbol (a pointer, an arrow head) is outlined by the halo; a
+  // backdrop (the reversion sky and ground, a tape's notch) is not.
+  void triangle(const Rgba& c, Point a, Point b, Point d, bool backdrop = false) {
+    FillGroup& g = fills(c, !backdrop && !dark(c));
+    g.triangles.insert(g.triangles.end(), {a, b, d});
+  }
   void text(const Rgba& c, const std::string& s, float x, float centre_y, Anchor anchor, float scale = 1.0f) {
     auto quads = font_.layout_centred(s, x, centre_y, anchor, scale);
     TextGroup& g = texts(c);
@@ -105,14 +115,19 @@ class Canvas {
     for (auto& g : overlay_.groups) {
       if (same(g.rgba, c) && g.width_px == width) return g;
     }
-    overlay_.groups.push_back({c, width, {}});
+    overlay_.groups.push_back({c, width, {}, !dark(c)});
     return overlay_.groups.back();
   }
-  FillGroup& fills(const Rgba& c) {
-    // Keep drawing order: a new group unless the last one has this colour.
-    if (overlay_.fills.empty() || !same(overlay_.fills.back().rgba, c)) overlay_.fills.push_back({c, {}});
+  // Backgrounds (halo false) keep drawing order: a new group unless the last
+  // one has this colour and kind.
+  FillGroup& fills(const Rgba& c, bool symbol = false) {
+    if (overlay_.fills.empty() || !same(overlay_.fills.back().rgba, c) || overlay_.fills.back().halo != symbol) {
+      overlay_.fills.push_back({c, {}, symbol});
+    }
     return overlay_.fills.back();
   }
+  // Black on black needs no outline.
+  static bool dark(const Rgba& c) { return c[0] + c[1] + c[2] < 0.3f; }
   TextGroup& texts(const Rgba& c) {
     for (auto& g : overlay_.texts) {
       if (same(g.rgba, c)) return g;
@@ -198,10 +213,10 @@ void draw_reversion_background(Canvas& c, const PfdState& s, const PfdView& v, c
   const Point a = at(-reach, 0.0), b = at(reach, 0.0);
   const Point a_sky = at(-reach, -2.0 * reach), b_sky = at(reach, -2.0 * reach);
   const Point a_ground = at(-reach, 2.0 * reach), b_ground = at(reach, 2.0 * reach);
-  c.triangle(kReversionSky, a, b, b_sky);
-  c.triangle(kReversionSky, a, b_sky, a_sky);
-  c.triangle(kReversionGround, a, b, b_ground);
-  c.triangle(kReversionGround, a, b_ground, a_ground);
+  c.triangle(kReversionSky, a, b, b_sky, true);
+  c.triangle(kReversionSky, a, b_sky, a_sky, true);
+  c.triangle(kReversionGround, a, b, b_ground, true);
+  c.triangle(kReversionGround, a, b_ground, a_ground, true);
 }
 
 void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayout& l) {
@@ -301,12 +316,19 @@ void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayo
   }
 }
 
+// Black bars in a white rim (and the halo outside it), the Boeing way: a
+// symbol no other one looks like, in no caution or guidance colour. Drawn after
+// the attitude's lines, in widths of its own (line groups draw in the order
+// they are first used), so the horizon never crosses it.
 void draw_aircraft_symbol(Canvas& c, const PfdLayout& l) {
   const float u = l.unit, cx = l.centre.x, cy = l.centre.y;
   const float w = 70.0f * u, g = 22.0f * u, d = 12.0f * u;
-  c.polyline(kAircraft, 3.0f * u, {{cx - g - w, cy}, {cx - g, cy}, {cx - g, cy + d}});
-  c.polyline(kAircraft, 3.0f * u, {{cx + g + w, cy}, {cx + g, cy}, {cx + g, cy + d}});
-  c.line(kAircraft, 3.0f * u, {cx - 3.0f * u, cy}, {cx + 3.0f * u, cy});
+  const float rim = kAircraftRimPx * std::max(u, 1.0f);
+  for (const auto& [colour, width] : {std::pair{kWhite, kAircraftBarPx * u + 2.0f * rim}, std::pair{kAircraftBar, kAircraftBarPx * u}}) {
+    c.polyline(colour, width, {{cx - g - w, cy}, {cx - g, cy}, {cx - g, cy + d}});
+    c.polyline(colour, width, {{cx + g + w, cy}, {cx + g, cy}, {cx + g, cy + d}});
+    c.line(colour, width, {cx - 3.0f * u, cy}, {cx + 3.0f * u, cy});
+  }
 }
 
 void draw_fpm(Canvas& c, Point p, float u, const Rgba& colour) {

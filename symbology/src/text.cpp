@@ -11,7 +11,9 @@ namespace {
 
 constexpr char kFirst = 32;
 constexpr char kLast = 126;
-constexpr int kPaddingPx = 1;  // keeps bilinear sampling from bleeding between glyphs
+// Empty texels between glyphs: bilinear sampling does not bleed, and a quad grown
+// by kGlyphMarginPx and dilated by the halo (the overlay pass) samples no neighbour.
+constexpr int kPaddingPx = 2 * static_cast<int>(kGlyphMarginPx) + 2;
 
 // FreeType's handles, released on every path out of load().
 struct FreeType {

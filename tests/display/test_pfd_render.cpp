@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -522,4 +524,151 @@ TEST_F(PfdRender, GoldenUnusualAttitudeDeclutterAt1024x768) {
 TEST_F(PfdRender, GoldenDisplayCaution) {
   SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
   expect_golden("display_caution", render(with(level_flight(), [](PfdState& s) { s.display_degraded = true; })));
+}
+
+namespace {
+
+// WCAG relative luminance of an 8-bit sRGB pixel.
+double luminance(const std::uint8_t* p) {
+  const auto lin = [](std::uint8_t c) {
+    const double v = c / 255.0;
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+  };
+  return 0.2126 * lin(p[0]) + 0.7152 * lin(p[1]) + 0.0722 * lin(p[2]);
+}
+double contrast(double a, double b) { return (std::max(a, b) + 0.05) / (std::min(a, b) + 0.05); }
+
+// The overlay with only the groups of one colour (or every group), drawn white
+// on nothing and without a halo: where that class's ink is.
+Overlay ink_of(const Overlay& o, const std::optional<Rgba>& only) {
+  Overlay m;
+  m.atlas = o.atlas;
+  m.halo.width_px = 0.0f;
+  const Rgba white{1.0f, 1.0f, 1.0f, 1.0f};
+  for (const auto& f : o.fills)
+    if (f.halo && (!only || f.rgba == *only)) m.fills.push_back({white, f.triangles, false});
+  for (const auto& g : o.groups)
+    if (!only || g.rgba == *only) m.groups.push_back({white, g.width_px, g.segments, false});
+  for (const auto& t : o.texts)
+    if (!only || t.rgba == *only) m.texts.push_back({white, t.quads, false});
+  return m;
+}
+
+Overlay over_background(const Overlay& o, const Rgba& background, int w, int h) {
+  Overlay m = o;
+  FillGroup bg{background, {}, false};
+  bg.add_rect(0.0f, 0.0f, static_cast<float>(w), static_cast<float>(h));
+  m.fills.insert(m.fills.begin(), bg);
+  return m;
+}
+
+}  // namespace
+
+// Every symbol class (one per colour) against the brightest and darkest
+// backgrounds a frame can have: white and black bound every DEM's snow, sea and
+// sky, and the Kauai frame's own brightest and darkest pixels are measured. The
+// contrast is that of a symbol's edge pixels (full ink next to the pixels just
+// outside the ink): with the halo at least 3:1 (10th percentile) for every
+// class; without it, on white, the light classes fall below.
+TEST_F(PfdRender, EverySymbolClassKeepsThreeToOneContrastWithItsHalo) {
+  SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
+  PfdState s = with(steep_final(), [](PfdState& st) {
+    st.minimums_ft = 1500.0;  // RA 1400: amber digits and MINIMUMS
+    st.vs_fpm.validity = Validity::kFailed;  // a red flag
+  });
+  const PfdView view{kWidth, kHeight, 500.0};
+  const Overlay pfd = make_pfd_overlay(s, view, *font_);
+  ASSERT_GT(pfd.halo.width_px, 0.0f);
+
+  static const auto kauai = load_kauai(120000);
+  ASSERT_TRUE(kauai.ok()) << kauai.error().message;
+  ASSERT_TRUE(renderer_->set_terrain(kauai->mesh, *kauai->frame, &kauai->dem).ok());
+  display::Camera camera(*kauai->frame, nullptr);
+  camera.set_viewport(kWidth, kHeight);
+  camera.set_pose(final_pose());
+  const auto draw = [&](const Overlay* o, bool terrain) {
+    auto stats = renderer_->render({.camera = &camera, .overlay = o, .draw_terrain = terrain});
+    EXPECT_TRUE(stats.ok()) << (stats.ok() ? "" : stats.error().message);
+    renderer_->finish();
+    auto image = renderer_->read_frame();
+    EXPECT_TRUE(image.ok());
+    return image.ok() ? std::move(*image) : display::Image{};
+  };
+
+  // The measured extremes of a real frame (terrain, sea and sky, no symbology).
+  const display::Image scene = draw(nullptr, true);
+  std::vector<std::pair<double, Rgba>> lum;
+  for (int y = 0; y < scene.height; ++y)
+    for (int x = 0; x < scene.width; ++x) {
+      const std::uint8_t* p = at(scene, x, y);
+      lum.push_back({luminance(p), {p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f, 1.0f}});
+    }
+  std::sort(lum.begin(), lum.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const std::vector<std::pair<std::string, Rgba>> backgrounds{
+      {"white", {1.0f, 1.0f, 1.0f, 1.0f}},
+      {"black", {0.0f, 0.0f, 0.0f, 1.0f}},
+      {"Kauai brightest", lum[lum.size() * 999 / 1000].second},
+      {"Kauai darkest", lum[lum.size() / 1000].second}};
+
+  std::vector<Rgba> classes;
+  for (const auto& g : pfd.groups)
+    if (g.halo && std::find(classes.begin(), classes.end(), g.rgba) == classes.end()) classes.push_back(g.rgba);
+  for (const auto& t : pfd.texts)
+    if (t.halo && std::find(classes.begin(), classes.end(), t.rgba) == classes.end()) classes.push_back(t.rgba);
+  ASSERT_GE(classes.size(), 6u);  // white, green, magenta, cyan, amber, red, the aircraft
+
+  const auto draw_over = [&](const Overlay& o, const Rgba& bg) {
+    const Overlay framed = over_background(o, bg, kWidth, kHeight);
+    return draw(&framed, false);
+  };
+  const display::Image all_ink = draw_over(ink_of(pfd, std::nullopt), {0, 0, 0, 1});
+  const auto no_ink = [&](int x, int y) { return at(all_ink, x, y)[0] < 10; };
+
+  // 10th percentile of the edge contrast of one class in one frame.
+  const auto edge_contrast = [&](const display::Image& frame, const display::Image& ink, const Rgba& k) {
+    const auto shows = [&](const std::uint8_t* p) {  // this class's colour, not a symbol drawn over it
+      for (int i = 0; i < 3; ++i)
+        if (std::abs(p[i] - static_cast<int>(k[static_cast<std::size_t>(i)] * 255.0f)) > 40) return false;
+      return true;
+    };
+    std::vector<double> c;
+    for (int y = 2; y < kHeight - 2; ++y)
+      for (int x = 2; x < kWidth - 2; ++x) {
+        if (at(ink, x, y)[0] < 230 || !shows(at(frame, x, y))) continue;  // not full, visible ink of this class
+        // The pixels just outside the ink: the 4-neighbours with no ink, else
+        // the ones two pixels away (past a glyph's anti-aliased rim).
+        double ring = 0.0;
+        int n = 0;
+        for (int d = 1; d <= 2 && n == 0; ++d)
+          for (const auto& [dx, dy] : {std::pair{d, 0}, std::pair{-d, 0}, std::pair{0, d}, std::pair{0, -d}}) {
+            if (!no_ink(x + dx, y + dy)) continue;
+            ring += luminance(at(frame, x + dx, y + dy));
+            ++n;
+          }
+        if (n > 0) c.push_back(contrast(luminance(at(frame, x, y)), ring / n));
+      }
+    if (c.empty()) return 0.0;
+    std::sort(c.begin(), c.end());
+    return c[c.size() / 10];
+  };
+
+  Overlay bare = pfd;
+  bare.halo.width_px = 0.0f;
+  const display::Image bare_on_white = draw_over(bare, backgrounds[0].second);
+  int below_without_halo = 0;
+  for (const Rgba& k : classes) {
+    const display::Image ink = draw_over(ink_of(pfd, k), {0, 0, 0, 1});
+    const std::string name = "class rgb(" + std::to_string(k[0]) + ", " + std::to_string(k[1]) + ", " + std::to_string(k[2]) + ")";
+    for (const auto& [bg_name, bg] : backgrounds) {
+      const display::Image framed = draw_over(pfd, bg);
+      if (std::getenv("SVS_DEBUG_CONTRAST")) (void)display::write_image("/tmp/contrast_" + bg_name + ".png", framed);
+      const double c = edge_contrast(framed, ink, k);
+      EXPECT_GE(c, 3.0) << name << " over " << bg_name;
+      std::printf("contrast %-44s over %-16s %.1f:1\n", name.c_str(), bg_name.c_str(), c);
+    }
+    const double bare_c = edge_contrast(bare_on_white, ink, k);
+    std::printf("contrast %-44s over white without the halo %.1f:1\n", name.c_str(), bare_c);
+    below_without_halo += bare_c < 3.0;
+  }
+  EXPECT_GE(below_without_halo, 3) << "the halo is what keeps the light classes readable on white";
 }

@@ -395,12 +395,14 @@ void add_airport_sign(symbology::Overlay& overlay, const symbology::Font* font, 
   symbology::LineGroup border;
   border.rgba = {0.1f, 0.1f, 0.12f, 1.0f};
   border.width_px = 1.0f;
+  border.halo = false;  // dark on the light board
   const float l = x - board_w / 2, r = x + board_w / 2, b = y - post;
   border.segments = {{{l, top}, {r, top}}, {{r, top}, {r, b}}, {{r, b}, {l, b}}, {{l, b}, {l, top}}};
   overlay.groups.push_back(std::move(border));
   if (with_text) {
     symbology::TextGroup text;
     text.rgba = {0.05f, 0.05f, 0.08f, 1.0f};
+    text.halo = false;
     text.quads = font->layout_centred(ident, x, top + board_h / 2, symbology::Anchor::kCentre);
     overlay.texts.push_back(std::move(text));
   }
@@ -437,11 +439,13 @@ void add_traffic_symbol(symbology::Overlay& overlay, const symbology::Font* font
   } else if (kind == TrafficKind::kProximate) {
     symbology::FillGroup f;
     f.rgba = colour;
+    f.halo = true;
     f.triangles = {top, right, bottom, top, bottom, left};
     overlay.fills.push_back(std::move(f));
   } else {
     symbology::FillGroup f;
     f.rgba = colour;
+    f.halo = true;
     constexpr int kSegments = 16;
     const float r = h * 0.85f;
     for (int k = 0; k < kSegments; ++k) {

@@ -69,8 +69,10 @@ struct GridSettings {
   double spacing_m = units::kMetresPerNm;    // one nautical mile
   double spacing_arcmin = 1.0;
   double width_px = 1.2;
-  Rgb colour{1.0f, 1.0f, 1.0f};
-  double opacity = 0.45;
+  // Dark, as a map's graticule drawn into the ground: the symbology's colours
+  // are bright over a dark halo, so a grid line never reads as a symbol.
+  Rgb colour{0.06f, 0.06f, 0.10f};
+  double opacity = 0.40;
   double fade_distance_m = 30000.0;
 };
 

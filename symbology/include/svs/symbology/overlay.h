@@ -27,6 +27,7 @@ struct LineGroup {
   Rgba rgba{1.0f, 1.0f, 1.0f, 1.0f};
   float width_px = 2.0f;
   std::vector<Segment> segments;
+  bool halo = true;  // drawn over the Overlay's halo (below); false for dark lines
 };
 
 // Filled shapes as triangles (three points each): tape backgrounds, pointers,
@@ -34,6 +35,9 @@ struct LineGroup {
 struct FillGroup {
   Rgba rgba{0.0f, 0.0f, 0.0f, 0.5f};
   std::vector<Point> triangles;  // size is a multiple of 3
+  // Symbols (pointers, the course arrow) are outlined by the halo along their
+  // triangles' edges; backgrounds (tapes, readout boxes, reversion) are not.
+  bool halo = false;
   void add_rect(float x0, float y0, float x1, float y1) {
     triangles.insert(triangles.end(), {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}});
   }
@@ -56,13 +60,26 @@ struct GlyphQuad {
 struct TextGroup {
   Rgba rgba{1.0f, 1.0f, 1.0f, 1.0f};
   std::vector<GlyphQuad> quads;
+  bool halo = true;
 };
+
+// The dark outline under every symbol and glyph that asks for one (AC 25-11B:
+// a symbol keeps its contrast over snow, haze, sky and sea alike). The display
+// draws it in the overlay pass: each line widened by width_px on both sides and
+// its ends extended, each filled symbol's edges, each glyph's coverage dilated
+// by width_px (the glyph quads carry a margin of kGlyphMarginPx for it).
+struct Halo {
+  Rgba rgba{0.0f, 0.0f, 0.0f, 1.0f};
+  float width_px = 1.0f;  // 0: no halo
+};
+inline constexpr float kGlyphMarginPx = 2.0f;
 
 struct Overlay {
   std::vector<FillGroup> fills;
   std::vector<LineGroup> groups;
   std::vector<TextGroup> texts;
   std::shared_ptr<const GlyphAtlas> atlas;  // what the text quads sample; null when there is no text
+  Halo halo;
 
   std::size_t segment_count() const {
     std::size_t n = 0;
