@@ -615,7 +615,7 @@ TEST_F(PfdRender, EverySymbolClassKeepsThreeToOneContrastWithItsHalo) {
     if (g.halo && std::find(classes.begin(), classes.end(), g.rgba) == classes.end()) classes.push_back(g.rgba);
   for (const auto& t : pfd.texts)
     if (t.halo && std::find(classes.begin(), classes.end(), t.rgba) == classes.end()) classes.push_back(t.rgba);
-  ASSERT_GE(classes.size(), 6u);  // white, green, magenta, cyan, amber, red, the aircraft
+  ASSERT_GE(classes.size(), 6u);  // white (the aircraft symbol's rim too), green, magenta, cyan, amber, red
 
   const auto draw_over = [&](const Overlay& o, const Rgba& bg) {
     const Overlay framed = over_background(o, bg, kWidth, kHeight);
