@@ -849,6 +849,33 @@ std::vector<ConfigField> make_fields() {
   f.push_back(number("symbology", "transition_altitude_ft", "", 0.0, 60000.0,
                      "at or above it the standard setting (1013.25 hPa, 29.92 inHg) reads STD",
                      [](auto& c) -> auto& { return c.symbology.transition_altitude_ft; }));
+  const auto speed = [&f](const char* key, const char* help, double symbology::SpeedScale::*member) {
+    f.push_back(number("symbology", key, "", 0.0, 999.0, std::string(help) + ", knots IAS; 0 = not set",
+                       [member](auto& c) -> auto& { return c.symbology.speeds.*member; }));
+  };
+  speed("vs0_kt", "stall speed in the landing configuration: top of the red low-speed band, bottom of the white flap band",
+        &symbology::SpeedScale::vs0_kt);
+  speed("vs1_kt", "stall speed clean: bottom of the green band (top of the red band when vs0_kt is not set)",
+        &symbology::SpeedScale::vs1_kt);
+  speed("vfe_kt", "maximum flaps-extended speed: top of the white band", &symbology::SpeedScale::vfe_kt);
+  speed("vno_kt", "maximum structural cruising speed: top of the green band, bottom of the amber one",
+        &symbology::SpeedScale::vno_kt);
+  speed("vne_kt", "never-exceed speed: top of the amber band, red and white above", &symbology::SpeedScale::vne_kt);
+  {
+    ConfigField v = describe("symbology", "v_speeds", "", "V-speed bugs on the airspeed tape, label and knots IAS, e.g. \"R 55, Y 74, G 68\"",
+                             ConfigField::Type::kString, "a string of \"LABEL KNOTS\" entries separated by commas");
+    v.set = [](Config& cfg, const std::string& t, std::string& why) {
+      auto bugs = symbology::parse_speed_bugs(t);
+      if (!bugs) {
+        why = bugs.error().message;
+        return false;
+      }
+      cfg.symbology.speeds.bugs = std::move(*bugs);
+      return true;
+    };
+    v.get = [](const Config& cfg) { return quote(symbology::format_speed_bugs(cfg.symbology.speeds.bugs)); };
+    f.push_back(std::move(v));
+  }
   f.push_back(text("render", "output", "output", "image written by `svs render`",
                    [](auto& c) -> auto& { return c.render_output; }));
   return f;
@@ -970,6 +997,9 @@ Status load_config_text(const std::string& text, const std::string& name, Config
   if (next.degrade.restore_below >= next.degrade.shed_above) {
     return make_error(ErrorCode::kConfig, name + ": degrade.restore_below (" + format_double(next.degrade.restore_below) +
                                               ") must be below degrade.shed_above (" + format_double(next.degrade.shed_above) + ")");
+  }
+  if (const std::string why = symbology::speed_scale_problem(next.symbology.speeds); !why.empty()) {
+    return make_error(ErrorCode::kConfig, name + ": symbology." + why);
   }
   cfg = next;
   return {};

@@ -61,6 +61,7 @@ void add_display_state(symbology::PfdState& s, const DisplayState& display) {
   if (display.minimums_ft > 0.0) s.minimums_ft = display.minimums_ft;
   s.baro_units = display.baro_units;
   s.transition_altitude_ft = display.transition_altitude_ft;
+  s.speeds = display.speeds;
   s.terrain_unavailable = display.coverage.gap || display.outside_terrain;
   if (display.coverage.gap) {
     s.terrain_gap_px =

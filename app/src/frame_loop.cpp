@@ -64,6 +64,7 @@ FrameLoop::FrameLoop(Scene& scene, const Config& cfg, display::Renderer& rendere
   state_.minimums_ft = cfg.symbology.minimums_ft;
   state_.baro_units = cfg.symbology.baro_units;
   state_.transition_altitude_ft = cfg.symbology.transition_altitude_ft;
+  state_.speeds = cfg.symbology.speeds;
 }
 
 display::FrameView FrameLoop::view(const symbology::Overlay* overlay, bool draw_terrain, bool profile,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 
 namespace svs::symbology {
@@ -388,6 +389,38 @@ void draw_readout(Canvas& c, const Box& b, const std::string& text, const Rgba& 
   c.text(colour, text, (b.x0 + b.x1) / 2.0f, cy, Anchor::kCentre);
 }
 
+// The speed bands along the tape's right edge (under its ticks: lines draw
+// above fills) and the V-speed bugs outside it, each where its speed is.
+void draw_speed_scale(Canvas& c, const SpeedScale& v, const Box& b, double ias, double px_per, float u) {
+  const float cy = (b.y0 + b.y1) / 2.0f;
+  const auto y_of = [&](double kt) { return std::clamp(cy - static_cast<float>((kt - ias) * px_per), b.y0, b.y1); };
+  const float outer = b.x1 - 6.0f * u, inner = b.x1 - 11.0f * u;
+  const auto band = [&](const Rgba& colour, double lo_kt, double hi_kt, float x0, float x1) {
+    const float top = y_of(hi_kt), bottom = y_of(lo_kt);
+    if (bottom - top >= 0.5f) c.fill(colour, {x0, top, x1, bottom});
+  };
+  constexpr double kOffScale = 1.0e4;  // a band's open end: beyond any tape
+  const double low_top = v.vs0_kt > 0.0 ? v.vs0_kt : v.vs1_kt;
+  if (low_top > 0.0) band(kRed, -kOffScale, low_top, outer, b.x1);
+  if (v.vs0_kt > 0.0 && v.vfe_kt > v.vs0_kt) band(kWhite, v.vs0_kt, v.vfe_kt, inner, outer);
+  if (v.vs1_kt > 0.0 && v.vno_kt > v.vs1_kt) band(kGreen, v.vs1_kt, v.vno_kt, outer, b.x1);
+  if (v.vno_kt > 0.0 && v.vne_kt > v.vno_kt) band(kAmber, v.vno_kt, v.vne_kt, outer, b.x1);
+  if (v.vne_kt > 0.0) {
+    // The barber pole: red and white, 4 kt each, from Vne up.
+    const double first = std::max(v.vne_kt, ias - 60.0);
+    for (double kt = v.vne_kt + std::floor((first - v.vne_kt) / 8.0) * 8.0; kt < ias + 60.0; kt += 8.0) {
+      band(kRed, kt, kt + 4.0, outer, b.x1);
+      band(kWhite, kt + 4.0, kt + 8.0, outer, b.x1);
+    }
+  }
+  for (const SpeedBug& bug : v.bugs) {
+    const float y = cy - static_cast<float>((bug.kt - ias) * px_per);
+    if (y < b.y0 || y > b.y1) continue;
+    c.line(kCyan, 2.0f * u, {b.x1, y}, {b.x1 + 7.0f * u, y});
+    c.text(kCyan, bug.label, b.x1 + 9.0f * u, y, Anchor::kLeft, 0.75f);
+  }
+}
+
 void draw_speed(Canvas& c, const PfdState& s, const PfdLayout& l) {
   const float u = l.unit;
   const Box& b = l.speed_tape;
@@ -396,6 +429,7 @@ void draw_speed(Canvas& c, const PfdState& s, const PfdLayout& l) {
   if (show(s, PfdSymbol::kTapeScales)) draw_vertical_tape(c, b, ias, scale, u, 0.0);
   const float cy = (b.y0 + b.y1) / 2.0f;
   const double px_per = (b.y1 - b.y0) / scale.span;
+  if (show(s, PfdSymbol::kTapeScales)) draw_speed_scale(c, s.speeds, b, ias, px_per, u);
   if (s.ias_trend_kt.good() && std::abs(s.ias_trend_kt.value) >= 1.0 && show(s, PfdSymbol::kSpeedTrend)) {
     const float y = std::clamp(cy - static_cast<float>(s.ias_trend_kt.value * px_per), b.y0, b.y1);
     c.line(kGreen, 3.0f * u, {b.x1 - 4.0f * u, cy}, {b.x1 - 4.0f * u, y});
@@ -915,6 +949,65 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
     c.flag("DISPLAY", kAmber, (l.display_flag.x0 + l.display_flag.x1) / 2.0f, (l.display_flag.y0 + l.display_flag.y1) / 2.0f);
   }
   return c.take();
+}
+
+
+Result<std::vector<SpeedBug>> parse_speed_bugs(std::string_view text) {
+  std::vector<SpeedBug> bugs;
+  if (text.find_first_not_of(' ') == std::string_view::npos) return bugs;  // none
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    std::size_t end = text.find(',', at);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view item = text.substr(at, end - at);
+    at = end + 1;
+    while (!item.empty() && item.front() == ' ') item.remove_prefix(1);
+    while (!item.empty() && item.back() == ' ') item.remove_suffix(1);
+    if (item.empty()) {
+      return make_error(ErrorCode::kConfig, "V-speeds: an empty entry in '" + std::string(text) + "' (expected e.g. \"R 55, Y 74\")");
+    }
+    const std::size_t space = item.find(' ');
+    const std::string label(item.substr(0, space));
+    const std::string number = space == std::string_view::npos ? "" : std::string(item.substr(item.find_first_not_of(' ', space)));
+    if (label.empty() || label.size() > 3 || !std::all_of(label.begin(), label.end(), [](char ch) { return ch >= '!' && ch <= '~'; })) {
+      return make_error(ErrorCode::kConfig, "V-speed label '" + label + "' in '" + std::string(item) + "': 1 to 3 printable characters");
+    }
+    double kt = 0.0;
+    char* stop = nullptr;
+    kt = std::strtod(number.c_str(), &stop);
+    if (number.empty() || stop != number.c_str() + number.size() || !(kt > 0.0 && kt < 1000.0)) {
+      return make_error(ErrorCode::kConfig, "V-speed '" + std::string(item) + "': expected a label and knots in (0, 1000), e.g. \"R 55\"");
+    }
+    bugs.push_back({label, kt});
+  }
+  return bugs;
+}
+
+std::string format_speed_bugs(const std::vector<SpeedBug>& bugs) {
+  std::string out;
+  for (const SpeedBug& b : bugs) {
+    if (!out.empty()) out += ", ";
+    out += b.label + " " + format("%g", b.kt);
+  }
+  return out;
+}
+
+std::string speed_scale_problem(const SpeedScale& s) {
+  const std::pair<const char*, double> order[] = {{"vs0_kt", s.vs0_kt}, {"vs1_kt", s.vs1_kt}, {"vno_kt", s.vno_kt}, {"vne_kt", s.vne_kt}};
+  const char* last_name = nullptr;
+  double last = 0.0;
+  for (const auto& [name, kt] : order) {
+    if (kt <= 0.0) continue;
+    if (last_name != nullptr && kt < last) {
+      return std::string(name) + " (" + format("%g", kt) + ") is below " + last_name + " (" + format("%g", last) + ")";
+    }
+    last_name = name;
+    last = kt;
+  }
+  if (s.vfe_kt > 0.0 && s.vs0_kt > 0.0 && s.vfe_kt < s.vs0_kt) {
+    return "vfe_kt (" + format("%g", s.vfe_kt) + ") is below vs0_kt (" + format("%g", s.vs0_kt) + ")";
+  }
+  return {};
 }
 
 }  // namespace svs::symbology

@@ -248,3 +248,34 @@ TEST(Config, SymbologyKeysReachThePfdState) {
   EXPECT_FALSE(in.pfd.radar_alt_ft.good());
   EXPECT_FALSE(load_config_text("[symbology]\nbaro_units = \"mmhg\"\n", "test.toml", cfg).ok());
 }
+
+namespace svs::app {
+namespace {
+
+TEST(Config, AirspeedBandsAndVSpeedsReachThePfdState) {
+  Config cfg;
+  ASSERT_TRUE(load_config_text("[symbology]\nvs0_kt = 40\nvs1_kt = 48\nvfe_kt = 85\nvno_kt = 129\nvne_kt = 163\n"
+                               "v_speeds = \"R 55, Y 74, G 68\"\n",
+                               "c172.toml", cfg)
+                  .ok());
+  EXPECT_DOUBLE_EQ(cfg.symbology.speeds.vno_kt, 129.0);
+  ASSERT_EQ(cfg.symbology.speeds.bugs.size(), 3u);
+  EXPECT_EQ(cfg.symbology.speeds.bugs[1], (symbology::SpeedBug{"Y", 74.0}));
+  DisplayState display;
+  display.speeds = cfg.symbology.speeds;
+  datalink::StateStore store;
+  EXPECT_EQ(frame_inputs(store.snapshot(Clock::now()), display).pfd.speeds, cfg.symbology.speeds);
+  // `svs config` writes them back as it read them.
+  EXPECT_NE(config_to_toml(cfg).find("v_speeds = \"R 55, Y 74, G 68\""), std::string::npos);
+
+  Config bad;
+  auto r = load_config_text("[symbology]\nv_speeds = \"R fast\"\n", "bad.toml", bad);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("v_speeds"), std::string::npos) << r.error().message;
+  r = load_config_text("[symbology]\nvs1_kt = 48\nvno_kt = 40\n", "bad.toml", bad);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("symbology.vno_kt (40) is below vs1_kt (48)"), std::string::npos) << r.error().message;
+}
+
+}  // namespace
+}  // namespace svs::app

@@ -338,6 +338,13 @@ PfdState steep_final() {
     s.glideslope_dots = -0.9;
     s.marker = MarkerBeacon::kOuter;
     s.modes = {"LOC", "G/S", "", ""};
+    // A light twin's speed bands and V-speed bugs on the tape (95 kt: white, green, amber, the bugs).
+    s.speeds.vs0_kt = 56;
+    s.speeds.vs1_kt = 62;
+    s.speeds.vfe_kt = 110;
+    s.speeds.vno_kt = 140;
+    s.speeds.vne_kt = 190;
+    s.speeds.bugs = {{"R", 72}, {"Y", 88}, {"X", 82}};
   });
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 #include "svs/symbology/pfd.h"
@@ -597,4 +598,130 @@ TEST(Pfd, VsFailFlagStaysOverItsScaleOffTheAltitudeReadout) {
     if (t.rgba != red) continue;
     for (const auto& q : t.quads) EXPECT_GT(q.x0, l.altitude_tape.x1);
   }
+}
+
+namespace {
+
+// A Cessna 172S's speeds (POH, knots IAS).
+SpeedScale c172s() {
+  SpeedScale v;
+  v.vs0_kt = 40;
+  v.vs1_kt = 48;
+  v.vfe_kt = 85;
+  v.vno_kt = 129;
+  v.vne_kt = 163;
+  v.bugs = {{"R", 55}, {"X", 62}, {"Y", 74}, {"G", 68}};
+  return v;
+}
+
+// The vertical extent of the fills of one colour whose points lie in a column.
+std::optional<std::pair<float, float>> fill_extent(const Overlay& o, const Rgba& colour, float x0, float x1) {
+  std::optional<std::pair<float, float>> e;
+  for (const auto& f : o.fills) {
+    if (f.rgba != colour) continue;
+    for (const auto& p : f.triangles) {
+      if (p.x < x0 || p.x > x1) continue;
+      if (!e) e = {p.y, p.y};
+      e->first = std::min(e->first, p.y);
+      e->second = std::max(e->second, p.y);
+    }
+  }
+  return e;
+}
+
+struct SpeedTape {
+  PfdLayout l = pfd_layout(view());
+  double ias;
+  float cy = (l.speed_tape.y0 + l.speed_tape.y1) / 2.0f;
+  double px_per = (l.speed_tape.y1 - l.speed_tape.y0) / 100.0;  // the tape spans 100 kt
+  float y(double kt) const { return std::clamp(cy - static_cast<float>((kt - ias) * px_per), l.speed_tape.y0, l.speed_tape.y1); }
+  float outer0() const { return l.speed_tape.x1 - 6.0f * l.unit; }  // the green/amber/red strip
+  float inner0() const { return l.speed_tape.x1 - 11.0f * l.unit; }  // the white flap strip
+};
+
+}  // namespace
+
+// IAS 95 shows 45..145 kt: the white band from the tape's bottom (Vs0 = 40 is
+// below it) to Vfe, green Vs1..Vno, amber from Vno to the top, no red.
+TEST(PfdSpeedBands, EachBandSpansItsSpeedsOnTheTape) {
+  PfdState s = level_flight();
+  s.ias_kt = valid(95.0);
+  s.speeds = c172s();
+  const SpeedTape t{.ias = 95.0};
+  const float x1 = t.l.speed_tape.x1;
+  const Overlay o = make_pfd_overlay(s, view(), font());
+  const Rgba green{0.2f, 1.0f, 0.3f, 1.0f}, white{1.0f, 1.0f, 1.0f, 1.0f}, amber{1.0f, 0.75f, 0.0f, 1.0f};
+  const auto g = fill_extent(o, green, t.outer0() - 0.1f, x1 + 0.1f);
+  ASSERT_TRUE(g);
+  EXPECT_NEAR(g->first, t.y(129), 0.5);
+  EXPECT_NEAR(g->second, t.y(48), 0.5);
+  const auto w = fill_extent(o, white, t.inner0() - 0.1f, t.outer0() + 0.1f);
+  ASSERT_TRUE(w);
+  EXPECT_NEAR(w->first, t.y(85), 0.5);
+  EXPECT_NEAR(w->second, t.l.speed_tape.y1, 0.5);
+  const auto a = fill_extent(o, amber, t.outer0() - 0.1f, x1 + 0.1f);
+  ASSERT_TRUE(a);
+  EXPECT_NEAR(a->first, t.l.speed_tape.y0, 0.5);
+  EXPECT_NEAR(a->second, t.y(129), 0.5);
+  EXPECT_FALSE(fill_extent(o, kRed, t.outer0() - 0.1f, x1 + 0.1f));
+
+  // Slow (IAS 60: 10..110 kt): the red low-speed band up to Vs0 at the bottom.
+  s.ias_kt = valid(60.0);
+  const SpeedTape slow{.ias = 60.0};
+  const auto r = fill_extent(make_pfd_overlay(s, view(), font()), kRed, slow.outer0() - 0.1f, x1 + 0.1f);
+  ASSERT_TRUE(r);
+  EXPECT_NEAR(r->first, slow.y(40), 0.5);
+  EXPECT_NEAR(r->second, slow.l.speed_tape.y1, 0.5);
+
+  // Fast (IAS 160: 110..210 kt): red and white above Vne, amber below it.
+  s.ias_kt = valid(160.0);
+  const SpeedTape fast{.ias = 160.0};
+  const auto pole = fill_extent(make_pfd_overlay(s, view(), font()), kRed, fast.outer0() - 0.1f, x1 + 0.1f);
+  ASSERT_TRUE(pole);
+  EXPECT_NEAR(pole->first, fast.l.speed_tape.y0, 4.0 * fast.px_per);  // alternating to the top
+  EXPECT_NEAR(pole->second, fast.y(163), 0.5);
+
+  // No speeds configured: no band at all.
+  s.speeds = {};
+  const Overlay none = make_pfd_overlay(s, view(), font());
+  for (const Rgba& c : {green, amber, kRed}) EXPECT_FALSE(fill_extent(none, c, fast.outer0() - 0.1f, x1 + 0.1f));
+}
+
+TEST(PfdSpeedBands, VSpeedBugsAreCyanLabelsAtTheirSpeed) {
+  PfdState s = level_flight();
+  s.ias_kt = valid(70.0);
+  s.speeds = c172s();
+  const SpeedTape t{.ias = 70.0};
+  const Overlay o = make_pfd_overlay(s, view(), font());
+  const Rgba cyan{0.2f, 0.9f, 1.0f, 1.0f};
+  for (const SpeedBug& bug : s.speeds.bugs) {
+    const float y = t.y(bug.kt);
+    const Box at{t.l.speed_tape.x1, y - 6.0f, t.l.speed_tape.x1 + 30.0f, y + 6.0f};
+    EXPECT_GE(glyphs_in(o, at, &cyan), 1u) << bug.label;
+  }
+  // Off the tape (IAS 160: 110..210): none.
+  s.ias_kt = valid(160.0);
+  EXPECT_EQ(glyphs_in(make_pfd_overlay(s, view(), font()), {t.l.speed_tape.x1, 0.0f, t.l.speed_tape.x1 + 30.0f, 768.0f}, &cyan), 0u);
+}
+
+TEST(PfdSpeedBands, ConfigTextParsesAndBadEntriesAreNamed) {
+  auto bugs = parse_speed_bugs("R 55, X 62,Y 74 ,  G 68");
+  ASSERT_TRUE(bugs) << bugs.error().message;
+  EXPECT_EQ(*bugs, (std::vector<SpeedBug>{{"R", 55}, {"X", 62}, {"Y", 74}, {"G", 68}}));
+  EXPECT_EQ(format_speed_bugs(*bugs), "R 55, X 62, Y 74, G 68");
+  EXPECT_TRUE(parse_speed_bugs("")->empty());
+  for (const char* bad : {"R", "R fast", "R 55,", "TOOLONG 55", "R -5", "R 55 X 62"}) {
+    const auto r = parse_speed_bugs(bad);
+    EXPECT_FALSE(r) << bad;
+    if (!r) {
+      EXPECT_NE(r.error().message.find("V-speed"), std::string::npos) << r.error().message;
+    }
+  }
+  SpeedScale v = c172s();
+  EXPECT_EQ(speed_scale_problem(v), "");
+  v.vno_kt = 45;
+  EXPECT_EQ(speed_scale_problem(v), "vno_kt (45) is below vs1_kt (48)");
+  v = c172s();
+  v.vfe_kt = 30;
+  EXPECT_EQ(speed_scale_problem(v), "vfe_kt (30) is below vs0_kt (40)");
 }

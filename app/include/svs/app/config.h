@@ -76,6 +76,7 @@ struct SymbologyConfig {
   double minimums_ft = 0.0;  // radio minimums (decision height); 0 = none set
   symbology::BaroUnits baro_units = symbology::BaroUnits::kHpa;
   double transition_altitude_ft = 18000.0;
+  symbology::SpeedScale speeds;  // the airspeed tape's bands and V-speed bugs; none by default (no airframe known)
 };
 
 // The live datalink of `svs run`: receive endpoints, as `svs monitor` takes them.

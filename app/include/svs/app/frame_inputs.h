@@ -34,6 +34,7 @@ struct DisplayState {
   double minimums_ft = 0.0;           // [symbology] minimums_ft; 0 = none
   symbology::BaroUnits baro_units = symbology::BaroUnits::kHpa;  // [symbology] baro_units
   double transition_altitude_ft = 18000.0;                        // [symbology] transition_altitude_ft
+  symbology::SpeedScale speeds;                                   // [symbology] vs0_kt ... v_speeds
 };
 
 // The display's state over the aircraft's (TERRAIN UNAVAILABLE, DISPLAY, declutter).

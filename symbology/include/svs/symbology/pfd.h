@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "svs/symbology/declutter.h"
@@ -45,11 +46,33 @@ struct FlightModes {
   bool empty() const { return lateral.empty() && vertical.empty() && lateral_armed.empty() && vertical_armed.empty(); }
 };
 
+// The airframe's speeds (knots IAS, from [symbology] in the config) for the
+// airspeed tape: a red low-speed band up to Vs0, the white flap band Vs0-Vfe,
+// green Vs1-Vno, amber Vno-Vne, red and white above Vne; and V-speed bugs
+// (R, X, Y, G ...) as cyan references. 0 = that limit is not set.
+struct SpeedBug {
+  std::string label;  // 1-3 characters, e.g. "R", "Y", "G"
+  double kt = 0.0;
+  bool operator==(const SpeedBug&) const = default;
+};
+struct SpeedScale {
+  double vs0_kt = 0.0, vs1_kt = 0.0, vfe_kt = 0.0, vno_kt = 0.0, vne_kt = 0.0;
+  std::vector<SpeedBug> bugs;
+  bool operator==(const SpeedScale&) const = default;
+};
+// "R 55, X 62, Y 74, G 68" <-> bugs; an error names what is wrong.
+Result<std::vector<SpeedBug>> parse_speed_bugs(std::string_view text);
+std::string format_speed_bugs(const std::vector<SpeedBug>& bugs);
+// Empty when the limits are in order (each set one positive, Vs0 <= Vs1 <=
+// Vno <= Vne, Vs0 <= Vfe), else what is wrong.
+std::string speed_scale_problem(const SpeedScale& s);
+
 struct PfdState {
   PfdValue pitch_deg, roll_deg;   // attitude (one flag: ATT)
   PfdValue heading_deg;           // HDG
   PfdValue sideslip_deg;          // slip/skid indicator (right positive); not drawn when not good
   PfdValue ias_kt, ias_trend_kt;  // IAS; trend = predicted change over 10 s
+  SpeedScale speeds;              // bands and V-speed bugs on the airspeed tape
   PfdValue altitude_ft;           // ALT (MSL)
   PfdValue baro_hpa;              // BARO setting
   BaroUnits baro_units = BaroUnits::kHpa;
