@@ -18,6 +18,8 @@ constexpr Rgba kMagenta{1.0f, 0.3f, 1.0f, 1.0f};
 constexpr Rgba kCyan{0.2f, 0.9f, 1.0f, 1.0f};
 constexpr Rgba kAmber{1.0f, 0.75f, 0.0f, 1.0f};
 constexpr Rgba kRed{1.0f, 0.1f, 0.1f, 1.0f};
+// The display's own caution names its cause: frame deadlines missed in a row.
+constexpr const char* kFramesLateFlag = "FRAMES LATE";
 constexpr Rgba kAircraftBar{0.0f, 0.0f, 0.0f, 1.0f};  // the aircraft symbol: black in a white rim
 constexpr float kAircraftBarPx = 3.5f;                  // bar width at 1024x768
 constexpr float kAircraftRimPx = 1.25f;
@@ -727,7 +729,7 @@ std::vector<std::string> pfd_flags(const PfdState& s) {
   else if (s.terrain_unavailable) flags.emplace_back("TERRAIN UNAVAILABLE");  // moot once the terrain is removed
   else if (s.terrain_partial) flags.emplace_back("TERRAIN PARTIAL");
   if (s.below_terrain) flags.emplace_back("BELOW TERRAIN");
-  if (s.display_degraded) flags.emplace_back("DISPLAY");
+  if (s.display_degraded) flags.emplace_back(kFramesLateFlag);
   return flags;
 }
 
@@ -946,7 +948,7 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
            (l.declutter_flag.y0 + l.declutter_flag.y1) / 2.0f, Anchor::kCentre, 0.9f);
   }
   if (s.display_degraded) {
-    c.flag("DISPLAY", kAmber, (l.display_flag.x0 + l.display_flag.x1) / 2.0f, (l.display_flag.y0 + l.display_flag.y1) / 2.0f);
+    c.flag(kFramesLateFlag, kAmber, (l.display_flag.x0 + l.display_flag.x1) / 2.0f, (l.display_flag.y0 + l.display_flag.y1) / 2.0f);
   }
   return c.take();
 }

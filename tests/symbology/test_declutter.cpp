@@ -250,7 +250,7 @@ TEST(Declutter, MinimalStillShowsEveryFailureFlag) {
   const PfdLayout l = pfd_layout(kView);
   EXPECT_EQ(glyphs_in(o, l.speed_tape), 7u);      // IAS FAIL (spaces are no glyphs)
   EXPECT_EQ(glyphs_in(o, l.altitude_tape), 8u);   // ALT STALE
-  EXPECT_EQ(glyphs_in(o, l.display_flag), 7u);    // DISPLAY
+  EXPECT_EQ(glyphs_in(o, l.display_flag), 10u);   // FRAMES LATE
   EXPECT_GE(glyphs_in(o, l.terrain_flag), 18u);   // TERRAIN UNAVAILABLE
   // A heading failure removes the terrain: HDG FAIL and SVS UNAVAILABLE, also at minimal.
   s.heading_deg.validity = Validity::kFailed;

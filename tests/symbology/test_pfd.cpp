@@ -403,8 +403,8 @@ TEST(PfdAnnunciation, DisplayCautionIsAnAmberFlag) {
   PfdState s = level_flight();
   EXPECT_EQ(glyphs_in(make_pfd_overlay(s, view(), font()), l.display_flag), 0u);
   s.display_degraded = true;
-  EXPECT_TRUE(has_flag(s, "DISPLAY"));
-  EXPECT_EQ(glyphs_in(make_pfd_overlay(s, view(), font()), l.display_flag, &kAmber), 7u);
+  EXPECT_TRUE(has_flag(s, "FRAMES LATE"));  // the cause, not "DISPLAY"
+  EXPECT_EQ(glyphs_in(make_pfd_overlay(s, view(), font()), l.display_flag, &kAmber), 10u);
 }
 
 TEST(PfdLayoutAdditions, NewBoxesOnScreenAndClearOfTheTapes) {
