@@ -701,14 +701,16 @@ PfdLayout pfd_layout(const PfdView& view) {
   // Lower right of the attitude, off the pitch ladder, near the altitude tape it belongs with.
   l.radar_altitude = {cx + 190.0f * u, cy + 148.0f * u, cx + 280.0f * u, cy + 178.0f * u};
   // Left of the HSI, under the speed tape's column: the rose holds the centre below the attitude.
-  l.svs_flag = {cx - 310.0f * u, h - 100.0f * u, cx - 100.0f * u, h - 70.0f * u};
+  l.svs_flag = {cx - 330.0f * u, h - 100.0f * u, cx - 90.0f * u, h - 70.0f * u};
   l.modes = {cx - 200.0f * u, 64.0f * u, cx + 200.0f * u, 106.0f * u};
   l.dot_px = 50.0f * u;
   l.localizer_scale = {cx - 130.0f * u, cy + 192.0f * u, cx + 130.0f * u, cy + 216.0f * u};
   l.glideslope_scale = {cx + 278.0f * u, cy - 130.0f * u, cx + 302.0f * u, cy + 130.0f * u};
   l.marker = {cx + 228.0f * u, cy - 226.0f * u, cx + 292.0f * u, cy - 196.0f * u};
   l.display_flag = {cx - 500.0f * u, 12.0f * u, cx - 340.0f * u, 44.0f * u};
-  l.terrain_flag = {cx - 130.0f * u, cy + 80.0f * u, cx + 130.0f * u, cy + 110.0f * u};
+  // The SVS status place: TERRAIN UNAVAILABLE / PARTIAL where SVS UNAVAILABLE
+  // would be (never both), off the pitch ladder and the aircraft symbol.
+  l.terrain_flag = l.svs_flag;
   l.declutter_flag = {cx + 340.0f * u, 12.0f * u, cx + 500.0f * u, 44.0f * u};
   l.hsi_radius_px = 76.0f * u;
   l.hsi_centre = {cx, h - 78.0f * u};  // its lubber clear of the localizer scale above
@@ -930,17 +932,10 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
     c.flag("SVS UNAVAILABLE", kAmber, x, y);
     if (s.below_terrain) c.flag("BELOW TERRAIN", kAmber, x, y + 34.0f * u, 0.9f);  // why
   } else if (s.terrain_unavailable || s.terrain_partial) {
-    // Where the database has the gap (or the view its part beyond the
-    // terrain), kept inside the attitude area clear of the tapes.
+    // A fixed place (AC 25-11B: a caution does not move about). Where the gap
+    // is shows in the view itself: void terrain is tinted grey.
     const char* text = s.terrain_unavailable ? "TERRAIN UNAVAILABLE" : "TERRAIN PARTIAL";
-    const std::optional<Point>& where = s.terrain_unavailable ? s.terrain_gap_px : s.terrain_partial_px;
-    Point at{(l.terrain_flag.x0 + l.terrain_flag.x1) / 2.0f, (l.terrain_flag.y0 + l.terrain_flag.y1) / 2.0f};
-    if (where) {
-      const float half_w = c.flag_box(text, 0.0f, 0.0f, 1.0f).x1 + 4.0f * u;
-      at = {std::clamp(where->x, l.attitude.x0 + half_w, l.attitude.x1 - half_w),
-            std::clamp(where->y, l.attitude.y0 + 20.0f * u, l.attitude.y1 - 20.0f * u)};
-    }
-    c.flag(text, kAmber, at.x, at.y);
+    c.flag(text, kAmber, (l.terrain_flag.x0 + l.terrain_flag.x1) / 2.0f, (l.terrain_flag.y0 + l.terrain_flag.y1) / 2.0f);
   }
   // The level, when not full: a pilot must see that symbols are missing.
   if (const std::string level = declutter_annunciation(s.declutter, s.declutter_auto); !level.empty()) {

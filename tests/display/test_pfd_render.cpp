@@ -406,7 +406,7 @@ TEST_F(PfdRender, RecoveryRestoresTheLevelFlightFrame) {
   }
 }
 
-TEST_F(PfdRender, TerrainGapIsFoundInTheGBufferAndAnnunciatedWhereItIs) {
+TEST_F(PfdRender, TerrainGapIsFoundInTheGBufferAndAnnunciatedInItsFixedPlace) {
   SVS_REQUIRE_SHARED_FILE("dem/N22W160.hgt");
   // Without the gap: the tile's own filled SRTM voids show as a few specks near the horizon, no gap.
   (void)render(level_flight());
@@ -424,16 +424,20 @@ TEST_F(PfdRender, TerrainGapIsFoundInTheGBufferAndAnnunciatedWhereItIs) {
   EXPECT_NEAR(coverage->gap_x_px, kWidth / 2.0, kWidth / 4.0);
   EXPECT_GT(coverage->gap_y_px, kHeight / 2.0 - 40.0);
 
-  // The next frame says so there, in amber.
+  // The next frame says so, in amber, in the SVS status place (not over the
+  // gap, where it would sit on the ladder and the aircraft symbol); the gap
+  // itself shows grey.
   const PfdState s = with(level_flight(), [&](PfdState& st) {
     st.terrain_unavailable = true;
     st.terrain_gap_px = Point{static_cast<float>(coverage->gap_x_px), static_cast<float>(coverage->gap_y_px)};
   });
   const display::Image image = render_over(kauai_with_gap(), s, kauai_pose());
-  const Box at{static_cast<float>(coverage->gap_x_px) - 60.0f, static_cast<float>(coverage->gap_y_px) - 8.0f,
-               static_cast<float>(coverage->gap_x_px) + 60.0f, static_cast<float>(coverage->gap_y_px) + 8.0f};
+  const Box at = layout().terrain_flag;
   EXPECT_GT(count_in(image, at, is_amber), 150);
   EXPECT_LT(count_in(render_over(kauai_with_gap(), level_flight(), kauai_pose()), at, is_amber), 10);
+  const Box gap{static_cast<float>(coverage->gap_x_px) - 60.0f, static_cast<float>(coverage->gap_y_px) - 8.0f,
+                static_cast<float>(coverage->gap_x_px) + 60.0f, static_cast<float>(coverage->gap_y_px) + 8.0f};
+  EXPECT_LT(count_in(image, gap, is_amber), 10);
   expect_golden("terrain_unavailable", image);
 
   // Terrain removed (attitude lost): nothing to measure, no gap.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <tuple>
 #include <utility>
 
 #include "svs/symbology/pfd.h"
@@ -375,23 +376,20 @@ TEST(PfdAttitude, RedChevronsAtLargePitchPointTowardsTheHorizon) {
   }
 }
 
-TEST(PfdAnnunciation, TerrainUnavailableAtTheGapUnlessSvsIsAlreadyRemoved) {
+TEST(PfdAnnunciation, TerrainUnavailableInItsFixedPlaceUnlessSvsIsAlreadyRemoved) {
   const PfdLayout l = pfd_layout(view());
   PfdState s = level_flight();
   s.terrain_unavailable = true;
   EXPECT_TRUE(has_flag(s, "TERRAIN UNAVAILABLE"));
   EXPECT_FALSE(has_flag(s, "SVS UNAVAILABLE"));
-  // Default place.
-  EXPECT_GE(glyphs_in(make_pfd_overlay(s, view(), font()), l.terrain_flag, &kAmber), 18u);
-  // At the gap.
-  s.terrain_gap_px = Point{300.0f, 250.0f};
-  const Overlay o = make_pfd_overlay(s, view(), font());
-  EXPECT_GE(glyphs_in(o, {150.0f, 235.0f, 450.0f, 265.0f}, &kAmber), 18u);
-  EXPECT_EQ(glyphs_in(o, l.terrain_flag, &kAmber), 0u);
-  // A gap at the screen edge: the flag is kept whole inside the attitude area.
-  s.terrain_gap_px = Point{5.0f, 760.0f};
-  const Overlay edge = make_pfd_overlay(s, view(), font());
-  EXPECT_GE(glyphs_in(edge, l.attitude, &kAmber), 18u);
+  // In the SVS status place, wherever the gap is: never in the attitude area
+  // (on the ladder or the aircraft symbol).
+  for (const Point gap : {Point{512.0f, 384.0f}, Point{300.0f, 250.0f}, Point{5.0f, 760.0f}}) {
+    s.terrain_gap_px = gap;
+    const Overlay o = make_pfd_overlay(s, view(), font());
+    EXPECT_GE(glyphs_in(o, l.terrain_flag, &kAmber), 18u);
+    EXPECT_EQ(glyphs_in(o, l.attitude, &kAmber), 0u);
+  }
   // Without attitude the terrain is gone anyway: SVS UNAVAILABLE only.
   s.pitch_deg.validity = Validity::kFailed;
   EXPECT_FALSE(has_flag(s, "TERRAIN UNAVAILABLE"));
@@ -410,7 +408,10 @@ TEST(PfdAnnunciation, DisplayCautionIsAnAmberFlag) {
 TEST(PfdLayoutAdditions, NewBoxesOnScreenAndClearOfTheTapes) {
   const PfdLayout l = pfd_layout(view());
   auto overlaps = [](const Box& a, const Box& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; };
-  for (const Box& b : {l.modes, l.localizer_scale, l.glideslope_scale, l.marker, l.display_flag, l.terrain_flag}) {
+  // The terrain cautions share SVS UNAVAILABLE's place (they never show together).
+  EXPECT_EQ(std::make_tuple(l.terrain_flag.x0, l.terrain_flag.y0, l.terrain_flag.x1, l.terrain_flag.y1),
+            std::make_tuple(l.svs_flag.x0, l.svs_flag.y0, l.svs_flag.x1, l.svs_flag.y1));
+  for (const Box& b : {l.modes, l.localizer_scale, l.glideslope_scale, l.marker, l.display_flag}) {
     EXPECT_GE(b.x0, 0.0f);
     EXPECT_LE(b.x1, 1024.0f);
     EXPECT_GE(b.y0, 0.0f);

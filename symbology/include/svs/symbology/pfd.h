@@ -138,7 +138,7 @@ struct PfdLayout {
   Box glideslope_scale;  // vertical, right edge of the attitude area
   Box marker;            // OM / MM / IM box
   Box display_flag;      // DISPLAY caution
-  Box terrain_flag;      // TERRAIN UNAVAILABLE when the gap's position is not known
+  Box terrain_flag;      // TERRAIN UNAVAILABLE / PARTIAL: the SVS status place (svs_flag's; never both)
   Box declutter_flag;    // DCLTR 1 / 2 / AUTO: top right, mirroring the DISPLAY caution
   // The HSI: a heading-up compass rose below the attitude (the basic T's
   // heading instrument), its centre and radius; hsi is its bounding box.
