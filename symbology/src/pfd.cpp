@@ -67,9 +67,20 @@ class Canvas {
   }
   void text(const Rgba& c, const std::string& s, float x, float centre_y, Anchor anchor, float scale = 1.0f) {
     auto quads = font_.layout_centred(s, x, centre_y, anchor, scale);
+    if (!quads.empty()) {
+      Box b{quads[0].x0, quads[0].y0, quads[0].x1, quads[0].y1};
+      for (const auto& q : quads) b = {std::min(b.x0, q.x0), std::min(b.y0, q.y0), std::max(b.x1, q.x1), std::max(b.y1, q.y1)};
+      claim(b);
+    }
     TextGroup& g = texts(c);
     g.quads.insert(g.quads.end(), quads.begin(), quads.end());
   }
+  // Who the next elements belong to (Overlay::claims); conformal ones move with the view.
+  void own(std::string owner, bool conformal = false) {
+    owner_ = std::move(owner);
+    conformal_ = conformal;
+  }
+  void claim(const Box& b) { overlay_.claims.push_back({owner_, b, conformal_}); }
   float text_width(const std::string& s, float scale = 1.0f) const { return font_.measure(s, scale); }
   // A red X across a box and the flag naming what failed: the instrument is gone.
   // The diagonals stop at the flag's box: lines are drawn above fills.
@@ -106,6 +117,7 @@ class Canvas {
   }
   void flag(const std::string& label, const Rgba& c, float x, float y, float scale = 1.0f) {
     const Box box = flag_box(label, x, y, scale);
+    claim(box);
     fill(kReadoutBackground, box);
     outline(c, 1.5f * unit_, box);
     text(c, label, x, y, Anchor::kCentre, scale);
@@ -142,6 +154,8 @@ class Canvas {
   const Font& font_;
   float unit_;
   Overlay overlay_;
+  std::string owner_;
+  bool conformal_ = false;
 };
 
 // Conformal point: elevation elev_deg, azimuth offset az_deg from the heading,
@@ -327,6 +341,8 @@ void draw_aircraft_symbol(Canvas& c, const PfdLayout& l) {
   const float u = l.unit, cx = l.centre.x, cy = l.centre.y;
   const float w = 70.0f * u, g = 22.0f * u, d = 12.0f * u;
   const float rim = kAircraftRimPx * std::max(u, 1.0f);
+  const float half = (kAircraftBarPx * u) / 2.0f + rim;
+  c.claim({cx - g - w - half, cy - half, cx + g + w + half, cy + d + half});
   for (const auto& [colour, width] : {std::pair{kWhite, kAircraftBarPx * u + 2.0f * rim}, std::pair{kAircraftBar, kAircraftBarPx * u}}) {
     c.polyline(colour, width, {{cx - g - w, cy}, {cx - g, cy}, {cx - g, cy + d}});
     c.polyline(colour, width, {{cx + g + w, cy}, {cx + g, cy}, {cx + g, cy + d}});
@@ -846,12 +862,22 @@ std::vector<Chevron> pitch_chevrons(const PfdState& s, const PfdView& view) {
   return out;
 }
 
+// One instrument: its claim, then its drawing or, when its value is not good, its failure flag.
+template <typename Draw>
+void instrument(Canvas& c, const char* name, const Box& box, bool good, const std::string& fail, Draw draw) {
+  c.own(name);
+  c.claim(box);
+  if (good) draw();
+  else c.fail_flag(box, fail);
+}
+
 Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& font) {
   assert(view.width_px > 0 && view.height_px > 0 && view.pixels_per_radian > 0.0);
   const PfdLayout l = pfd_layout(view);
   const float u = l.unit;
   Canvas c(font, u);
 
+  c.own("attitude", true);
   if (attitude_good(s) && s.terrain_removed) draw_reversion_background(c, s, view, l);  // first: under everything
   if (attitude_good(s)) {
     draw_attitude(c, s, view, l);
@@ -862,32 +888,30 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
       draw_fpa_reference(c, *cue, s.roll_deg.value, u);
     }
     if (auto loc = localizer_diamond(s, view)) {
+      c.own("localizer scale");
+      c.claim(l.localizer_scale);
       draw_deviation_scale(c, l.localizer_scale, true, l.dot_px, u);
       draw_diamond(c, *loc, u, std::abs(*s.localizer_dots) > 2.0);
     }
     if (auto gs = glideslope_diamond(s, view)) {
+      c.own("glideslope scale");
+      c.claim(l.glideslope_scale);
       draw_deviation_scale(c, l.glideslope_scale, false, l.dot_px, u);
       draw_diamond(c, *gs, u, std::abs(*s.glideslope_dots) > 2.0);
     }
+    c.own("aircraft symbol");
     draw_aircraft_symbol(c, l);
   } else {
     // Without attitude the aircraft reference has nothing to refer to.
     c.fail_flag(l.attitude, flag_for("ATT", attitude_validity(s)));
   }
 
-  if (s.heading_deg.good()) {
-    draw_heading(c, s, l);
-    draw_hsi(c, s, l);
-  } else {
-    c.fail_flag(l.heading_tape, flag_for("HDG", s.heading_deg.validity));
-    c.fail_flag(l.hsi, flag_for("HDG", s.heading_deg.validity));
-  }
-
-  if (s.ias_kt.good()) draw_speed(c, s, l);
-  else c.fail_flag(l.speed_tape, flag_for("IAS", s.ias_kt.validity));
-
-  if (s.altitude_ft.good()) draw_altitude(c, s, l);
-  else c.fail_flag(l.altitude_tape, flag_for("ALT", s.altitude_ft.validity));
+  const std::string hdg_flag = flag_for("HDG", s.heading_deg.validity);
+  instrument(c, "heading tape", l.heading_tape, s.heading_deg.good(), hdg_flag, [&] { draw_heading(c, s, l); });
+  instrument(c, "HSI", l.hsi, s.heading_deg.good(), hdg_flag, [&] { draw_hsi(c, s, l); });
+  instrument(c, "speed tape", l.speed_tape, s.ias_kt.good(), flag_for("IAS", s.ias_kt.validity), [&] { draw_speed(c, s, l); });
+  instrument(c, "altitude tape", l.altitude_tape, s.altitude_ft.good(), flag_for("ALT", s.altitude_ft.validity),
+             [&] { draw_altitude(c, s, l); });
   if (s.selected_altitude_ft && show(s, PfdSymbol::kSelectedAltitude)) {
     c.text(kMagenta, format("%.0f", *s.selected_altitude_ft), (l.altitude_tape.x0 + l.altitude_tape.x1) / 2.0f,
            l.altitude_tape.y0 - 14.0f * u, Anchor::kCentre);
@@ -896,8 +920,9 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
   if (!s.baro_hpa.good()) c.text(kAmber, "BARO ----", baro_x, baro_y, Anchor::kCentre, 0.9f);  // a caution: never decluttered
   else if (show(s, PfdSymbol::kBaroSetting)) c.text(kCyan, baro_text(s), baro_x, baro_y, Anchor::kCentre, 0.9f);
 
-  if (s.vs_fpm.good()) draw_vs(c, s, l);
-  else c.fail_flag(l.vs_scale, flag_for("VS", s.vs_fpm.validity));
+  instrument(c, "VS scale", l.vs_scale, s.vs_fpm.good(), flag_for("VS", s.vs_fpm.validity), [&] { draw_vs(c, s, l); });
+
+  c.own("radio altitude");
 
   const float ra_x = (l.radar_altitude.x0 + l.radar_altitude.x1) / 2.0f, ra_y = (l.radar_altitude.y0 + l.radar_altitude.y1) / 2.0f;
   if (s.radar_alt_ft.good()) {
@@ -920,13 +945,23 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
     c.text(kCyan, format("MIN %.0f", *s.minimums_ft), ra_x, l.radar_altitude.y1 + 12.0f * u, Anchor::kCentre, 0.7f);
   }
 
+  c.own("GPS caution");
   if (s.position != Validity::kValid) {
     c.flag(flag_for("GPS", s.position), kAmber, (l.speed_tape.x0 + l.speed_tape.x1) / 2.0f + 20.0f * u,
            l.speed_tape.y1 + 50.0f * u, 0.9f);
   }
-  if (!s.modes.empty()) draw_modes(c, s, l);
-  if (s.marker != MarkerBeacon::kNone) draw_marker(c, s.marker, l.marker);
+  c.own("modes");
+  if (!s.modes.empty()) {
+    c.claim(l.modes);
+    draw_modes(c, s, l);
+  }
+  c.own("marker");
+  if (s.marker != MarkerBeacon::kNone) {
+    c.claim(l.marker);
+    draw_marker(c, s.marker, l.marker);
+  }
 
+  c.own("SVS status");
   if (!svs_available(s)) {
     const float x = (l.svs_flag.x0 + l.svs_flag.x1) / 2.0f, y = (l.svs_flag.y0 + l.svs_flag.y1) / 2.0f;
     c.flag("SVS UNAVAILABLE", kAmber, x, y);
@@ -938,10 +973,12 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
     c.flag(text, kAmber, (l.terrain_flag.x0 + l.terrain_flag.x1) / 2.0f, (l.terrain_flag.y0 + l.terrain_flag.y1) / 2.0f);
   }
   // The level, when not full: a pilot must see that symbols are missing.
+  c.own("declutter level");
   if (const std::string level = declutter_annunciation(s.declutter, s.declutter_auto); !level.empty()) {
     c.text(kWhite, level, (l.declutter_flag.x0 + l.declutter_flag.x1) / 2.0f,
            (l.declutter_flag.y0 + l.declutter_flag.y1) / 2.0f, Anchor::kCentre, 0.9f);
   }
+  c.own("display caution");
   if (s.display_degraded) {
     c.flag(kFramesLateFlag, kAmber, (l.display_flag.x0 + l.display_flag.x1) / 2.0f, (l.display_flag.y0 + l.display_flag.y1) / 2.0f);
   }

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <tuple>
@@ -725,4 +727,106 @@ TEST(PfdSpeedBands, ConfigTextParsesAndBadEntriesAreNamed) {
   v = c172s();
   v.vfe_kt = 30;
   EXPECT_EQ(speed_scale_problem(v), "vfe_kt (30) is below vs0_kt (40)");
+}
+
+namespace {
+
+// The font the frame loop loads for a display size (app/src/session.cpp).
+const Font& font_for(const PfdView& v) {
+  static std::map<int, Font> fonts;
+  const int px = std::max(8, static_cast<int>(std::lround(18.0 * pfd_layout(v).unit)));
+  auto it = fonts.find(px);
+  if (it == fonts.end()) {
+    auto f = Font::load(kDefaultFontPath, px);
+    EXPECT_TRUE(f) << f.error().message;
+    it = fonts.emplace(px, std::move(*f)).first;
+  }
+  return it->second;
+}
+
+// Everything the PFD can show at once that is not a failure: selected values,
+// modes, a marker, the approach scales and course, minimums reached, V-speeds.
+PfdState busy_approach() {
+  PfdState s = level_flight();
+  s.ias_kt = valid(95.0);
+  s.ias_trend_kt = valid(-4.0);
+  s.vs_fpm = valid(-750.0);
+  s.radar_alt_ft = valid(180.0);
+  s.radar_altimeter_fitted = true;
+  s.minimums_ft = 200.0;
+  s.selected_altitude_ft = 3000.0;
+  s.selected_heading_deg = 95.0;
+  s.selected_ias_kt = 90.0;
+  s.selected_course_deg = 92.0;
+  s.localizer_dots = 0.4;
+  s.glideslope_dots = -0.3;
+  s.fpa_reference_deg = -3.0;
+  s.marker = MarkerBeacon::kMiddle;
+  s.modes = {"LOC", "G/S", "", ""};
+  s.speeds = c172s();
+  return s;
+}
+
+// Every caution and failure flag at once (the terrain cautions need SVS available).
+PfdState every_flag() {
+  PfdState s = busy_approach();
+  s.ias_kt.validity = Validity::kFailed;
+  s.altitude_ft.validity = Validity::kStale;
+  s.vs_fpm.validity = Validity::kFailed;
+  s.radar_alt_ft.validity = Validity::kFailed;
+  s.baro_hpa.validity = Validity::kFailed;
+  s.display_degraded = true;
+  s.terrain_unavailable = true;
+  return s;
+}
+
+}  // namespace
+
+// The layout check of issue 18: at 640x480, 1024x768 and 1920x1080, at every
+// declutter level, for a busy approach, every flag at once, the heading and
+// attitude failed (SVS UNAVAILABLE), no two instruments' fixed elements overlap
+// and none leaves the screen.
+TEST(PfdLayoutCheck, NoTwoInstrumentsOverlapAtAnySizeOrDeclutterLevel) {
+  PfdState heading_failed = busy_approach();
+  heading_failed.heading_deg.validity = Validity::kFailed;
+  PfdState attitude_failed = busy_approach();
+  attitude_failed.pitch_deg.validity = Validity::kFailed;
+  PfdState gps_stale = busy_approach();
+  gps_stale.position = Validity::kStale;
+  gps_stale.below_terrain = true;
+  const std::vector<std::pair<std::string, PfdState>> states{
+      {"busy approach", busy_approach()}, {"every flag", every_flag()}, {"heading failed", heading_failed},
+      {"attitude failed", attitude_failed}, {"GPS stale, below terrain", gps_stale}};
+  std::size_t checked = 0;
+  for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1024, 768}, std::pair{1920, 1080}}) {
+    const PfdView v{w, h, 803.6 * std::min(w / 1024.0, h / 768.0)};
+    for (const Declutter level : {Declutter::kFull, Declutter::kReduced, Declutter::kMinimal}) {
+      for (const auto& [name, base] : states) {
+        PfdState s = base;
+        s.declutter = level;
+        const Overlay o = make_pfd_overlay(s, v, font_for(v));
+        const std::string where = name + " at " + std::to_string(w) + "x" + std::to_string(h) + ", declutter " +
+                                  std::to_string(static_cast<int>(level));
+        std::vector<const Claim*> fixed;
+        for (const Claim& c : o.claims)
+          if (!c.conformal) fixed.push_back(&c);
+        ASSERT_GE(fixed.size(), 8u) << where;
+        if (std::getenv("SVS_DEBUG_CLAIMS") && w == 1024 && level == Declutter::kFull)
+          for (const Claim* c : fixed) std::printf("%s | %s %.0f %.0f %.0f %.0f\n", name.c_str(), c->owner.c_str(), c->box.x0, c->box.y0, c->box.x1, c->box.y1);
+        for (const Claim* c : fixed) {
+          EXPECT_TRUE(c->box.x0 >= 0.0f && c->box.y0 >= 0.0f && c->box.x1 <= static_cast<float>(w) && c->box.y1 <= static_cast<float>(h))
+              << where << ": " << c->owner << " leaves the screen (" << c->box.x0 << ", " << c->box.y0 << ", " << c->box.x1
+              << ", " << c->box.y1 << ")";
+          for (const Claim* d : fixed) {
+            if (d <= c || d->owner == c->owner) continue;
+            ++checked;
+            EXPECT_FALSE(c->box.overlaps(d->box))
+                << where << ": " << c->owner << " (" << c->box.x0 << ", " << c->box.y0 << ", " << c->box.x1 << ", " << c->box.y1
+                << ") overlaps " << d->owner << " (" << d->box.x0 << ", " << d->box.y0 << ", " << d->box.x1 << ", " << d->box.y1 << ")";
+          }
+        }
+      }
+    }
+  }
+  std::printf("layout check: %zu pairs of fixed elements of different instruments compared\n", checked);
 }

@@ -4,9 +4,11 @@
 // this module never touches GL, so every symbol is testable as numbers.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace svs::symbology {
@@ -16,6 +18,27 @@ using Rgba = std::array<float, 4>;
 struct Point {
   float x = 0.0f;
   float y = 0.0f;
+};
+
+struct Box {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool contains(Point p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
+  // Overlap by more than tolerance_px on both axes (boxes that touch do not).
+  bool overlaps(const Box& o, float tolerance_px = 0.5f) const {
+    return std::min(x1, o.x1) - std::max(x0, o.x0) > tolerance_px && std::min(y1, o.y1) - std::max(y0, o.y0) > tolerance_px;
+  }
+};
+
+// The box one element of the symbology takes on screen, for the layout check
+// (tests/symbology: no two instruments' claims overlap, none leaves the
+// screen). Fixed elements claim where they are: an instrument, its readouts,
+// labels, bugs and its failure flag under one owner; a caution under its own.
+// Conformal ones (pitch ladder, horizon marks, FPM) move with the view by design
+// and are marked so: they cross the fixed ones, over their halos.
+struct Claim {
+  std::string owner;
+  Box box;
+  bool conformal = false;
 };
 
 struct Segment {
@@ -80,6 +103,7 @@ struct Overlay {
   std::vector<TextGroup> texts;
   std::shared_ptr<const GlyphAtlas> atlas;  // what the text quads sample; null when there is no text
   Halo halo;
+  std::vector<Claim> claims;
 
   std::size_t segment_count() const {
     std::size_t n = 0;

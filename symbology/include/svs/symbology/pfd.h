@@ -123,10 +123,6 @@ struct PfdView {
   double pixels_per_radian = 800.0;  // the camera's, so the horizon and FPM are conformal
 };
 
-struct Box {
-  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  bool contains(Point p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
-};
 
 // Where each instrument sits for a display size (tests read pixels there).
 struct PfdLayout {
