@@ -29,6 +29,7 @@
 #include "svs/terrain/pyramid.h"
 #include "svs/terrain/tile_pager.h"
 #include "svs/core/units.h"
+#include "svs/symbology/pfd.h"
 #include "sea_surface.h"
 #include "terrain_vertices.h"
 
@@ -490,7 +491,7 @@ Result<RenderStats> Renderer::render(const FrameView& view) {
   if (stats.scene_drawn && m.legend_font && (m.weather->has_grid() || m.weather->has_hazards())) {
     symbology::Overlay legend;
     add_weather_legend(legend, settings.weather, {m.weather->has_grid(), m.weather->has_hazards()}, *m.legend_font,
-                       m.width, m.height);
+                       m.height, symbology::pfd_layout({m.width, m.height, 1.0}).legend);
     if (!legend.texts.empty()) {
       if (!m.legend_overlay) {
         auto pass = OverlayPass::create();

@@ -90,7 +90,7 @@ std::string number(double v) {
 }  // namespace
 
 void add_weather_legend(symbology::Overlay& overlay, const WeatherSettings& s, const WeatherLegendInputs& in,
-                        const symbology::Font& font, int width_px, int height_px) {
+                        const symbology::Font& font, int height_px, const symbology::Box& area) {
   if (!s.enabled || !s.legend) return;
   std::vector<std::pair<ColourScale, std::string>> bars;  // scale, how it is shown
   if (in.grid && s.intrinsic) {
@@ -112,8 +112,9 @@ void add_weather_legend(symbology::Overlay& overlay, const WeatherSettings& s, c
   float y = 10.0f * u + pad;
 
   symbology::FillGroup panel{{0.0f, 0.0f, 0.0f, 0.45f}, {}};
-  symbology::TextGroup text{{1.0f, 1.0f, 1.0f, 1.0f}, {}};
-  symbology::LineGroup ticks{{1.0f, 1.0f, 1.0f, 1.0f}, std::max(1.0f, u), {}};
+  // On their own dark panel: no halo (at a small scale it would swallow the glyphs).
+  symbology::TextGroup text{{1.0f, 1.0f, 1.0f, 1.0f}, {}, false};
+  symbology::LineGroup ticks{{1.0f, 1.0f, 1.0f, 1.0f}, std::max(1.0f, u), {}, false};
   std::vector<symbology::FillGroup> colours;
   float right = x0 + panel_w;  // grows with the longest label
   auto label = [&](const std::string& t, float x, float baseline) {
@@ -156,13 +157,36 @@ void add_weather_legend(symbology::Overlay& overlay, const WeatherSettings& s, c
   }
   if (cells) swatch_row({1.0f, 1.0f, 1.0f, 0.5f}, "storm cell (outline, base to top)");
   panel.add_rect(x0, y_top, right, y + pad * 0.5f);
+
+  // Into the area's lower right corner, scaled down if it is too big.
+  const float natural_w = right - x0, natural_h = y + pad * 0.5f - y_top;
+  const float area_w = std::max(1.0f, area.x1 - area.x0), area_h = std::max(1.0f, area.y1 - area.y0);
+  const float k = std::min({1.0f, area_w / natural_w, area_h / natural_h});
+  const float ox = area.x1 - natural_w * k, oy = area.y1 - natural_h * k;
+  const auto place = [&](symbology::Point& p) { p = {ox + (p.x - x0) * k, oy + (p.y - y_top) * k}; };
+  for (auto& p : panel.triangles) place(p);
+  for (auto& f : colours) for (auto& p : f.triangles) place(p);
+  for (auto& seg : ticks.segments) {
+    place(seg.a);
+    place(seg.b);
+  }
+  ticks.width_px = std::max(1.0f, ticks.width_px * k);
+  for (auto& q : text.quads) {
+    symbology::Point a{q.x0, q.y0}, b{q.x1, q.y1};
+    place(a);
+    place(b);
+    q.x0 = a.x;
+    q.y0 = a.y;
+    q.x1 = b.x;
+    q.y1 = b.y;
+  }
+  overlay.claims.push_back({"weather legend", {ox, oy, ox + natural_w * k, oy + natural_h * k}, false});
   // Fills draw in order: the panel first, then the colours over it.
   overlay.fills.push_back(std::move(panel));
   for (auto& f : colours) overlay.fills.push_back(std::move(f));
   overlay.groups.push_back(std::move(ticks));
   overlay.texts.push_back(std::move(text));
   if (!overlay.atlas) overlay.atlas = font.atlas();
-  (void)width_px;
 }
 
 }  // namespace svs::display

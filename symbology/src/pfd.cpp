@@ -728,6 +728,7 @@ PfdLayout pfd_layout(const PfdView& view) {
   // would be (never both), off the pitch ladder and the aircraft symbol.
   l.terrain_flag = l.svs_flag;
   l.declutter_flag = {cx + 340.0f * u, 12.0f * u, cx + 500.0f * u, 44.0f * u};
+  l.legend = {cx + 100.0f * u, cy + 236.0f * u, w - 8.0f * u, h - 8.0f * u};
   l.hsi_radius_px = 76.0f * u;
   l.hsi_centre = {cx, h - 78.0f * u};  // its lubber clear of the localizer scale above
   l.hsi = {cx - l.hsi_radius_px, l.hsi_centre.y - l.hsi_radius_px - 10.0f * u, cx + l.hsi_radius_px,

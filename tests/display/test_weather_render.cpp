@@ -20,6 +20,7 @@
 #include "svs/app/gallery.h"
 #include "svs/display/platform.h"
 #include "svs/display/weather_scales.h"
+#include "svs/symbology/pfd.h"
 #include "svs/symbology/text.h"
 #include "weather_fixture.h"
 
@@ -403,6 +404,7 @@ TEST_F(WeatherRender, LensMagnifiesItsRegionAndLeavesTheRestAlone) {
 
 TEST_F(WeatherRender, LegendShowsTheActiveScalesOnly) {
   ASSERT_TRUE(world_->font.has_value());
+  const symbology::Box area = symbology::pfd_layout({kW, kH, 1.0}).legend;  // where the renderer puts it
   const WeatherLegendInputs both{true, true};
   WeatherSettings s;
   s.intrinsic = true;
@@ -410,36 +412,45 @@ TEST_F(WeatherRender, LegendShowsTheActiveScalesOnly) {
   s.highlight = false;
   s.cells = false;
   symbology::Overlay two;
-  add_weather_legend(two, s, both, *world_->font, kW, kH);
+  add_weather_legend(two, s, both, *world_->font, kH, area);
   s.wind_glyphs = false;
   symbology::Overlay one;
-  add_weather_legend(one, s, both, *world_->font, kW, kH);
+  add_weather_legend(one, s, both, *world_->font, kH, area);
   EXPECT_EQ(two.fills.size(), one.fills.size() + 16) << "one more 16-step bar for the arrows' speed scale";
   s.intrinsic = false;
   symbology::Overlay none;
-  add_weather_legend(none, s, both, *world_->font, kW, kH);
+  add_weather_legend(none, s, both, *world_->font, kH, area);
   EXPECT_TRUE(none.fills.empty());
   s.highlight = true;
   symbology::Overlay swatch;
-  add_weather_legend(swatch, s, both, *world_->font, kW, kH);
+  add_weather_legend(swatch, s, both, *world_->font, kH, area);
   ASSERT_EQ(swatch.fills.size(), 2u);  // panel + the hazard swatch
   EXPECT_EQ(swatch.fills[1].rgba[0], s.hazard_colour[0]);
-  // Drawn by the renderer with its legend font, top left, only when asked.
+  // Inside its area, and claimed there.
+  ASSERT_EQ(two.claims.size(), 1u);
+  const symbology::Box& claimed = two.claims[0].box;
+  EXPECT_GE(claimed.x0, area.x0 - 0.01f);
+  EXPECT_GE(claimed.y0, area.y0 - 0.01f);
+  EXPECT_LE(claimed.x1, area.x1 + 0.01f);
+  EXPECT_LE(claimed.y1, area.y1 + 0.01f);
+  for (const auto& t : two.texts)
+    for (const auto& q : t.quads) EXPECT_TRUE(claimed.contains({q.x0, q.y0}) && claimed.contains({q.x1, q.y1}));
+  // Drawn by the renderer with its legend font, in the PFD's free space at the lower right, only when asked.
   world_->renderer->set_legend_font(*world_->font);
   RenderSettings r = quiet_settings();
   r.weather.intrinsic = true;
   const Image without = render(r);
   r.weather.legend = true;
   const Image with = render(r);
-  std::size_t top_left = 0, elsewhere = 0;
+  std::size_t in_area = 0, elsewhere = 0;
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * kW + static_cast<std::size_t>(x);
       if (max_channel_diff(with, without, i) == 0) continue;
-      (x < kW / 2 && y < kH / 3 ? top_left : elsewhere)++;
+      (area.contains({static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f}) ? in_area : elsewhere)++;
     }
   }
-  EXPECT_GT(top_left, 400u);
+  EXPECT_GT(in_area, 400u);
   EXPECT_EQ(elsewhere, 0u);
 }
 

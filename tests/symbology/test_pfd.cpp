@@ -807,7 +807,9 @@ TEST(PfdLayoutCheck, NoTwoInstrumentsOverlapAtAnySizeOrDeclutterLevel) {
         const Overlay o = make_pfd_overlay(s, v, font_for(v));
         const std::string where = name + " at " + std::to_string(w) + "x" + std::to_string(h) + ", declutter " +
                                   std::to_string(static_cast<int>(level));
-        std::vector<const Claim*> fixed;
+        // The legends' free space (the display fits the weather legend into it) claims it too.
+        const Claim legend{"legend area", pfd_layout(v).legend, false};
+        std::vector<const Claim*> fixed{&legend};
         for (const Claim& c : o.claims)
           if (!c.conformal) fixed.push_back(&c);
         ASSERT_GE(fixed.size(), 8u) << where;

@@ -46,11 +46,14 @@ struct WeatherLegendInputs {
   bool hazard_cells = false;
 };
 
-// Appends the legend for every active colour scale to overlay (top left):
-// the intrinsic quantity's bar, the wind-glyph speed bar, and the hazard
-// swatch with its thresholds. The font's atlas becomes the overlay's atlas
-// (the PFD uses the same font). Nothing when the settings or inputs show none.
+// Appends the legend for every active colour scale to overlay: the intrinsic
+// quantity's bar, the wind-glyph speed bar, and the hazard swatch with its
+// thresholds, fitted into area (scaled down when it does not fit, in its
+// lower right corner; the PFD's free space, PfdLayout::legend) and claimed
+// there (Overlay::claims, "weather legend"). The font's atlas becomes the
+// overlay's atlas (the PFD uses the same font). Nothing when the settings or
+// inputs show none.
 void add_weather_legend(symbology::Overlay& overlay, const WeatherSettings& settings, const WeatherLegendInputs& inputs,
-                        const symbology::Font& font, int width_px, int height_px);
+                        const symbology::Font& font, int height_px, const symbology::Box& area);
 
 }  // namespace svs::display

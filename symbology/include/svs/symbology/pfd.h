@@ -136,6 +136,10 @@ struct PfdLayout {
   Box display_flag;      // DISPLAY caution
   Box terrain_flag;      // TERRAIN UNAVAILABLE / PARTIAL: the SVS status place (svs_flag's; never both)
   Box declutter_flag;    // DCLTR 1 / 2 / AUTO: top right, mirroring the DISPLAY caution
+  // Free space for the 3D layers' legends (the weather legend, drawn by the
+  // display, fitted into it): the lower right, right of the HSI, under the
+  // altitude tape's baro setting; clear of every instrument (the layout check).
+  Box legend;
   // The HSI: a heading-up compass rose below the attitude (the basic T's
   // heading instrument), its centre and radius; hsi is its bounding box.
   Point hsi_centre;
