@@ -111,12 +111,13 @@ display::Image frame_when(std::uint64_t window, const std::function<bool(const d
 bool same(const display::Image& a, const display::Image& b) { return compare_images(a, b).matches; }
 
 // Pixels where any channel differs by more than 40 of 255.
-int changed_pixels(const display::Image& a, const display::Image& b) {
+// Pixels where some channel differs by more than by (of 255).
+int changed_pixels(const display::Image& a, const display::Image& b, int by = 40) {
   if (a.rgba.size() != b.rgba.size()) return 1 << 30;
   int n = 0;
   for (std::size_t i = 0; i + 3 < a.rgba.size(); i += 4) {
     bool d = false;
-    for (std::size_t c = 0; c < 3; ++c) d |= std::abs(int(a.rgba[i + c]) - int(b.rgba[i + c])) > 40;
+    for (std::size_t c = 0; c < 3; ++c) d |= std::abs(int(a.rgba[i + c]) - int(b.rgba[i + c])) > by;
     n += d;
   }
   return n;
@@ -174,8 +175,12 @@ TEST(InteractiveWindow, SyntheticKeysToggleAMethodStepDeclutterSaveAndQuit) {
   // Declutter two steps (full -> reduced -> minimal): the grid, heading marks and minor ladder go, DCLTR 2 shows.
   ASSERT_EQ(press("d"), 0);
   ASSERT_EQ(press("d"), 0);
-  const display::Image minimal = frame_when(window, [&](const display::Image& i) { return changed_pixels(i, start) > 800; });
-  EXPECT_GT(changed_pixels(minimal, start), 800);
+  // The grid is dark at 40 % (docs/symbology.md, colour table): its lines differ from the
+  // terrain by ~25-45 levels, so changes are counted from 20 up.
+  const display::Image minimal = frame_when(window, [&](const display::Image& i) { return changed_pixels(i, start, 20) > 800; });
+  EXPECT_GT(changed_pixels(minimal, start, 20), 800);
+  std::printf("declutter to minimal: %d pixels changed by more than 20, %d by more than 40\n", changed_pixels(minimal, start, 20),
+              changed_pixels(minimal, start));
 
   // Save: the config file now holds the minimal declutter level; quit.
   ASSERT_EQ(press("s"), 0);
