@@ -107,6 +107,63 @@ NexradWeather nexrad_weather(const std::map<std::uint32_t, datalink::NexradBlock
   return out;
 }
 
+std::uint8_t nexrad_level_of(double dbz) {
+  static constexpr double kFloor[] = {5.0, 20.0, 30.0, 40.0, 45.0, 50.0, 55.0};  // levels 1..7 start here
+  std::uint8_t level = 0;
+  for (double f : kFloor) level = static_cast<std::uint8_t>(level + (dbz >= f));
+  return level;
+}
+
+std::vector<datalink::NexradBlock> nexrad_blocks_from_grid(const datalink::WeatherGrid& g, std::uint8_t hours,
+                                                           std::uint8_t minutes) {
+  std::vector<datalink::NexradBlock> out;
+  if (g.nx == 0 || g.ny == 0 || g.cells.empty()) return out;
+  const std::size_t plane = static_cast<std::size_t>(g.nx) * g.ny;
+  std::vector<std::uint8_t> column(plane, 0);
+  for (std::size_t k = 0; k < g.layer_base_ft.size(); ++k)
+    for (std::size_t i = 0; i < plane; ++i) column[i] = std::max(column[i], nexrad_level_of(g.cells[k * plane + i].reflectivity_dbz));
+  const double south = g.south_lat_deg, north = south + g.cell_lat_deg * g.ny;
+  const double west = g.west_lon_deg, east = west + g.cell_lon_deg * g.nx;
+  const auto first = datalink::nexrad_block_at(std::max(0.0, south), west);
+  if (!first) return out;
+  const double bh = first->lat_size_deg, bw = first->lon_size_deg;
+  for (double lat = first->north_lat_deg - bh; lat < north; lat += bh) {
+    for (double lon = first->west_lon_deg; lon < east; lon += bw) {
+      auto b = datalink::nexrad_block_at(lat + bh / 2.0, lon + bw / 2.0);
+      if (!b) continue;
+      b->hours = hours;
+      b->minutes = minutes;
+      bool echo = false;
+      for (int r = 0; r < 4; ++r) {
+        for (int c = 0; c < 32; ++c) {
+          const double y = b->north_lat_deg - (r + 0.5) * bh / 4.0, x = b->west_lon_deg + (c + 0.5) * bw / 32.0;
+          const auto row = static_cast<long>(std::floor((y - south) / g.cell_lat_deg));
+          const auto col = static_cast<long>(std::floor((x - west) / g.cell_lon_deg));
+          if (row < 0 || col < 0 || row >= g.ny || col >= g.nx) continue;
+          const std::uint8_t v = column[static_cast<std::size_t>(row) * g.nx + static_cast<std::size_t>(col)];
+          b->bins[static_cast<std::size_t>(r * 32 + c)] = v;
+          echo |= v > 0;
+        }
+      }
+      if (echo) out.push_back(*b);
+    }
+  }
+  return out;
+}
+
+std::string fisb_capture_text(const std::vector<datalink::NexradBlock>& blocks, double lat, double lon) {
+  std::vector<std::vector<std::uint8_t>> apdus;
+  apdus.reserve(blocks.size());
+  for (const auto& b : blocks) apdus.push_back(datalink::nexrad_encode_apdu(b));
+  std::string text = "# FIS-B NEXRAD regional blocks written by svs weather --fisb (dump978 text, one uplink a line)\n";
+  double t = 0.0;
+  for (const auto& payload : datalink::uat_encode_uplinks(lat, lon, apdus)) {
+    text += datalink::dump978_format_line(payload, t) + "\n";
+    t += 1.0;
+  }
+  return text;
+}
+
 namespace {
 
 // dump978-fa's ";t=1614459123.456;" reception time (Unix seconds).

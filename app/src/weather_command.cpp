@@ -1,10 +1,14 @@
 #include "svs/app/weather_command.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <utility>
 #include <memory>
 #include <sstream>
 #include <string>
 
+#include "svs/app/nexrad_weather.h"
+#include "svs/display/capture.h"
 #include "svs/sim/weather_import.h"
 
 namespace svs::app {
@@ -16,7 +20,18 @@ struct WeatherArgs {
   std::string centre;     // "LAT,LON"
   std::string layers_ft;  // "0,2000,..."
   std::string output;
+  std::string fisb;       // also a dump978 capture of FIS-B NEXRAD blocks
 };
+
+// The scan's time of day from the summary's "... 2021-08-15 07:10:21Z" (FIS-B
+// blocks carry hours and minutes); 00:00 when it has none.
+std::pair<std::uint8_t, std::uint8_t> scan_hours_minutes(const std::string& radar) {
+  const auto z = radar.rfind('Z');
+  if (z == std::string::npos || z < 8 || radar[z - 3] != ':' || radar[z - 6] != ':') return {0, 0};
+  const int h = std::atoi(radar.substr(z - 8, 2).c_str()), m = std::atoi(radar.substr(z - 5, 2).c_str());
+  if (h < 0 || h > 23 || m < 0 || m > 59) return {0, 0};
+  return {static_cast<std::uint8_t>(h), static_cast<std::uint8_t>(m)};
+}
 
 bool parse_numbers(const std::string& text, std::vector<double>& out) {
   std::stringstream in(text);
@@ -80,6 +95,18 @@ int run_weather(WeatherArgs a) {
   }
   std::printf("svs weather: %zu hazard cells >= %.0f dBZ (%zu growing)\n", wx->hazards->cells.size(),
               a.import.hazards.threshold_dbz, growing);
+  if (!a.fisb.empty()) {
+    const auto [hours, minutes] = scan_hours_minutes(summary.radar);
+    const auto blocks = nexrad_blocks_from_grid(g, hours, minutes);
+    const double lat = g.south_lat_deg + g.cell_lat_deg * g.ny / 2.0, lon = g.west_lon_deg + g.cell_lon_deg * g.nx / 2.0;
+    const std::string text = fisb_capture_text(blocks, lat, lon);
+    if (Status s = display::write_file_atomically(a.fisb, text.data(), text.size()); !s) {
+      std::fprintf(stderr, "svs: error: --fisb: %s\n", s.error().message.c_str());
+      return 1;
+    }
+    std::printf("svs weather: %zu FIS-B NEXRAD blocks with echoes (product 63, %02u:%02uZ) -> %s\n", blocks.size(),
+                static_cast<unsigned>(hours), static_cast<unsigned>(minutes), a.fisb.c_str());
+  }
   return 0;
 }
 
@@ -103,6 +130,9 @@ void add_weather_command(CLI::App& app) {
   cmd->add_option("--threshold-dbz", a->import.hazards.threshold_dbz, "hazard cells at or above this (default 40)")
       ->check(CLI::Range(0.0, 90.0));
   cmd->add_option("-o,--output", a->output, "weather file to write (.svwx)")->required();
+  cmd->add_option("--fisb", a->fisb,
+                  "also write the column-max reflectivity as FIS-B NEXRAD regional blocks, a dump978 capture (.txt) for "
+                  "svs run/render --uat");
   cmd->callback([a] { throw CLI::RuntimeError(run_weather(*a)); });
 }
 

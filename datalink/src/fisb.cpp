@@ -1,6 +1,8 @@
 #include "svs/datalink/fisb.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "svs/datalink/gdl90.h"
@@ -209,6 +211,88 @@ Decoded<Dump978Line> dump978_parse_line(std::string_view line) {
     out.bytes.push_back(static_cast<std::uint8_t>((hi << 4) | lo));
   }
   return out;
+}
+
+
+std::optional<NexradBlock> nexrad_block_at(double lat_deg, double lon_deg) {
+  if (!(lat_deg >= 0.0 && lat_deg < 60.0) || !std::isfinite(lon_deg)) return std::nullopt;
+  double east = std::fmod(lon_deg, 360.0);
+  if (east < 0.0) east += 360.0;
+  const auto row = static_cast<std::uint32_t>(lat_deg / kBlockHeightDeg);
+  const auto col = std::min(kBlocksPerRing - 1, static_cast<std::uint32_t>(east / kBlockWidthDeg));
+  NexradBlock b;
+  b.product_id = 63;
+  b.block_number = row * kBlocksPerRing + col;
+  b.run_length = true;
+  locate(b);
+  return b;
+}
+
+std::vector<std::uint8_t> nexrad_encode_apdu(const NexradBlock& b) {
+  // Header (DO-267A): A, G, P flags 0; product id (11 bits); S 0; t-option 0.
+  const std::uint16_t id = b.product_id;
+  std::vector<std::uint8_t> out{static_cast<std::uint8_t>((id >> 6) & 0x1F), static_cast<std::uint8_t>((id & 0x3F) << 2),
+                                static_cast<std::uint8_t>(((b.hours & 0x1F) << 2) | ((b.minutes >> 4) & 0x03)),
+                                static_cast<std::uint8_t>((b.minutes & 0x0F) << 4)};
+  out.push_back(static_cast<std::uint8_t>(0x80 | (b.southern ? 0x40 : 0) | ((b.scale & 3) << 4) | ((b.block_number >> 16) & 0x0F)));
+  out.push_back(static_cast<std::uint8_t>(b.block_number >> 8));
+  out.push_back(static_cast<std::uint8_t>(b.block_number));
+  for (std::size_t i = 0; i < b.bins.size();) {
+    const std::uint8_t v = b.bins[i] & 0x07;
+    std::size_t run = 1;
+    while (i + run < b.bins.size() && run < 32 && (b.bins[i + run] & 0x07) == v) ++run;
+    out.push_back(static_cast<std::uint8_t>(((run - 1) << 3) | v));
+    i += run;
+  }
+  return out;
+}
+
+std::vector<std::vector<std::uint8_t>> uat_encode_uplinks(double lat, double lon, std::span<const std::vector<std::uint8_t>> apdus) {
+  const auto header = [&] {
+    std::vector<std::uint8_t> p(kUatUplinkPayloadBytes, 0);
+    const auto raw_lat = static_cast<std::uint32_t>(std::lround((lat < 0.0 ? lat + 180.0 : lat) * 16777216.0 / 360.0)) & 0x7FFFFFu;
+    const auto raw_lon = static_cast<std::uint32_t>(std::lround((lon < 0.0 ? lon + 360.0 : lon) * 16777216.0 / 360.0)) & 0xFFFFFFu;
+    p[0] = static_cast<std::uint8_t>(raw_lat >> 15);
+    p[1] = static_cast<std::uint8_t>(raw_lat >> 7);
+    p[2] = static_cast<std::uint8_t>(((raw_lat & 0x7F) << 1) | (raw_lon >> 23));
+    p[3] = static_cast<std::uint8_t>(raw_lon >> 15);
+    p[4] = static_cast<std::uint8_t>(raw_lon >> 7);
+    p[5] = static_cast<std::uint8_t>(((raw_lon & 0x7F) << 1) | 1);  // position valid
+    p[6] = 0x80 | 0x20;                                                // UTC coupled, application data valid
+    return p;
+  };
+  std::vector<std::vector<std::uint8_t>> out;
+  std::size_t at = kUatUplinkPayloadBytes;  // no uplink open yet
+  for (const auto& a : apdus) {
+    if (a.empty() || a.size() > kUatUplinkPayloadBytes - 8 - 2) continue;  // a frame that cannot fit any uplink
+    if (at + 2 + a.size() > kUatUplinkPayloadBytes) {
+      out.push_back(header());
+      at = 8;
+    }
+    auto& p = out.back();
+    p[at] = static_cast<std::uint8_t>(a.size() >> 1);
+    p[at + 1] = static_cast<std::uint8_t>((a.size() & 1) << 7);  // type 0: FIS-B APDU
+    std::copy(a.begin(), a.end(), p.begin() + static_cast<std::ptrdiff_t>(at + 2));
+    at += 2 + a.size();
+  }
+  return out;
+}
+
+std::string dump978_format_line(std::span<const std::uint8_t> payload, std::optional<double> t_s) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string line = "+";
+  line.reserve(2 * payload.size() + 24);
+  for (std::uint8_t b : payload) {
+    line += kHex[b >> 4];
+    line += kHex[b & 0x0F];
+  }
+  line += ';';
+  if (t_s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "t=%.3f;", *t_s);
+    line += buf;
+  }
+  return line;
 }
 
 }  // namespace svs::datalink

@@ -2,6 +2,8 @@
 // cells the display draws; the shared dump978 capture read as svs run reads it.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "svs/app/nexrad_weather.h"
 #include "test_data.h"
 
@@ -81,6 +83,62 @@ TEST(NexradWeather, TheSharedDump978CaptureIsReadWithItsEmptyBlocks) {
   const NexradWeather w = nexrad_weather(cap->blocks, {});
   EXPECT_EQ(w.blocks_used, 0u);
   EXPECT_FALSE(w.grid);
+}
+
+}  // namespace
+}  // namespace svs::app
+
+namespace svs::app {
+namespace {
+
+// svs weather --fisb: a weather grid's column maximum as FIS-B blocks in a
+// dump978 capture, read back as `svs run --uat` reads it, draws the same
+// levels at the same places.
+TEST(NexradWeather, AWeatherGridWrittenAsAFisbCaptureReadsBackAtItsPlace) {
+  datalink::WeatherGrid g;
+  g.south_lat_deg = 21.8;
+  g.west_lon_deg = -160.0;
+  g.cell_lat_deg = g.cell_lon_deg = 0.01;
+  g.nx = g.ny = 60;
+  g.layer_base_ft = {0.0, 10000.0};
+  g.cells.assign(static_cast<std::size_t>(g.nx) * g.ny * 2, datalink::WeatherCell{-32.0f, 0, 0, 0, 0});
+  // A 47 dBZ core (level 5) of 10 x 10 cells round (22.05, -159.75), 25 dBZ (level 2) around it, only aloft.
+  for (int row = 15; row < 35; ++row)
+    for (int col = 15; col < 35; ++col) {
+      const bool core = row >= 20 && row < 30 && col >= 20 && col < 30;
+      g.cells[(1 * g.ny + static_cast<std::size_t>(row)) * g.nx + static_cast<std::size_t>(col)].reflectivity_dbz = core ? 47.0f : 25.0f;
+    }
+  EXPECT_EQ(nexrad_level_of(4.9), 0);
+  EXPECT_EQ(nexrad_level_of(47.0), 5);
+  EXPECT_EQ(nexrad_level_of(60.0), 7);
+  const auto blocks = nexrad_blocks_from_grid(g, 7, 10);
+  ASSERT_FALSE(blocks.empty());
+  const std::string path = ::testing::TempDir() + "svs_fisb_capture.txt";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    const std::string text = fisb_capture_text(blocks, 22.1, -159.7);
+    ASSERT_EQ(std::fwrite(text.data(), 1, text.size(), f), text.size());
+    ASSERT_EQ(std::fclose(f), 0);
+  }
+  auto cap = read_uat_capture(path);
+  ASSERT_TRUE(cap.ok()) << cap.error().message;
+  EXPECT_EQ(cap->bad_lines, 0u);
+  EXPECT_EQ(cap->nexrad_blocks, blocks.size());
+  const NexradWeather w = nexrad_weather(cap->blocks, {.centre = std::array<double, 2>{22.05, -159.75}, .radius_km = 40.0});
+  ASSERT_TRUE(w.grid);
+  const datalink::WeatherGrid& r = *w.grid;
+  const auto dbz_at = [&](double lat, double lon) {
+    const auto col = static_cast<std::size_t>((lon - r.west_lon_deg) / r.cell_lon_deg);
+    const auto row = static_cast<std::size_t>((lat - r.south_lat_deg) / r.cell_lat_deg);
+    return r.at(col, row, 0).reflectivity_dbz;
+  };
+  EXPECT_FLOAT_EQ(dbz_at(22.05, -159.75), nexrad_level_dbz(5));  // the core
+  EXPECT_FLOAT_EQ(dbz_at(21.97, -159.83), nexrad_level_dbz(2));  // the ring
+  EXPECT_LT(dbz_at(22.3, -159.5), 0.0f);                          // clear air
+  ASSERT_TRUE(w.hazards);
+  EXPECT_EQ(w.hazards->cells.size(), 1u);  // the 47 dBZ core is a hazard (>= 40)
+  std::remove(path.c_str());
 }
 
 }  // namespace

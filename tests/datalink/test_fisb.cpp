@@ -114,3 +114,61 @@ TEST(Fisb, DecodesNexradBlocksOfTheDump978Sample) {
   EXPECT_EQ(blocks, 200u);
   EXPECT_EQ(empty_covered, 1342u);
 }
+
+namespace svs::datalink {
+namespace {
+
+// The ground station's side against the receiver's: a block encoded, packed
+// into uplinks and written as dump978 lines decodes to the same block.
+TEST(FisbEncode, BlocksRoundTripThroughUplinksAndDump978Lines) {
+  std::vector<NexradBlock> sent;
+  std::vector<std::vector<std::uint8_t>> apdus;
+  for (int k = 0; k < 40; ++k) {  // more than one uplink holds
+    auto b = nexrad_block_at(22.05 + 0.07 * (k / 8), -159.9 + 0.8 * (k % 8));
+    ASSERT_TRUE(b);
+    b->hours = 7;
+    b->minutes = 10;
+    for (std::size_t i = 0; i < b->bins.size(); ++i) b->bins[i] = static_cast<std::uint8_t>((i * 7 + static_cast<std::size_t>(k)) / 9 % 8);
+    sent.push_back(*b);
+    apdus.push_back(nexrad_encode_apdu(*b));
+  }
+  const auto uplinks = uat_encode_uplinks(22.1, -159.5, apdus);
+  ASSERT_GT(uplinks.size(), 1u);
+  std::vector<NexradBlock> got;
+  for (const auto& payload : uplinks) {
+    ASSERT_EQ(payload.size(), kUatUplinkPayloadBytes);
+    const auto line = dump978_parse_line(dump978_format_line(payload, 12.5));
+    ASSERT_TRUE(line) << line.error().detail;
+    ASSERT_TRUE(line->uplink);
+    const auto up = uat_decode_uplink(line->bytes);
+    ASSERT_TRUE(up) << up.error().detail;
+    EXPECT_NEAR(up->station_lat_deg, 22.1, 1e-4);
+    EXPECT_NEAR(up->station_lon_deg, -159.5, 1e-4);
+    EXPECT_TRUE(up->position_valid && up->app_data_valid);
+    const auto nexrad = uat_uplink_nexrad(line->bytes);
+    ASSERT_TRUE(nexrad) << nexrad.error().detail;
+    got.insert(got.end(), nexrad->blocks.begin(), nexrad->blocks.end());
+  }
+  ASSERT_EQ(got.size(), sent.size());
+  for (std::size_t k = 0; k < sent.size(); ++k) {
+    EXPECT_EQ(got[k].block_number, sent[k].block_number);
+    EXPECT_EQ(got[k].bins, sent[k].bins) << k;
+    EXPECT_TRUE(got[k].run_length);
+    EXPECT_EQ(got[k].hours, 7);
+    EXPECT_EQ(got[k].minutes, 10);
+    EXPECT_DOUBLE_EQ(got[k].north_lat_deg, sent[k].north_lat_deg);
+    EXPECT_DOUBLE_EQ(got[k].west_lon_deg, sent[k].west_lon_deg);
+  }
+  // The block holds its point; the southern hemisphere and the polar rows are not served.
+  const auto kauai = nexrad_block_at(22.1, -159.5);
+  ASSERT_TRUE(kauai);
+  EXPECT_LE(kauai->north_lat_deg - kauai->lat_size_deg, 22.1);
+  EXPECT_GT(kauai->north_lat_deg, 22.1);
+  EXPECT_LE(kauai->west_lon_deg, -159.5);
+  EXPECT_GT(kauai->west_lon_deg + kauai->lon_size_deg, -159.5);
+  EXPECT_FALSE(nexrad_block_at(-10.0, 0.0));
+  EXPECT_FALSE(nexrad_block_at(65.0, 0.0));
+}
+
+}  // namespace
+}  // namespace svs::datalink

@@ -23,6 +23,18 @@ namespace svs::app {
 // 5: 45-50, 6: 50-55, 7: 55 and above); level 0 is "no echo".
 float nexrad_level_dbz(std::uint8_t level);
 
+// The other way, a ground station's (`svs weather --fisb`): the level of a
+// reflectivity, and a weather grid's column maximum as FIS-B regional NEXRAD
+// blocks (product 63, 1x scale): every block the grid touches that has an
+// echo, each bin the level of the grid cell under its centre.
+std::uint8_t nexrad_level_of(double dbz);
+std::vector<datalink::NexradBlock> nexrad_blocks_from_grid(const datalink::WeatherGrid& grid, std::uint8_t hours,
+                                                           std::uint8_t minutes);
+// The blocks as a dump978 capture: uplinks from a station at (lat, lon), one
+// "+hex;t=SECONDS;" line each, a second apart.
+std::string fisb_capture_text(const std::vector<datalink::NexradBlock>& blocks, double station_lat_deg,
+                              double station_lon_deg);
+
 // The latitude/longitude box the blocks cover (degrees); the blocks must not be empty.
 struct NexradExtent {
   double south = 90, north = -90, west = 180, east = -180;

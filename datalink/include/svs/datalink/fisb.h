@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -74,5 +75,20 @@ struct Dump978Line {
   std::vector<std::uint8_t> bytes;
 };
 Decoded<Dump978Line> dump978_parse_line(std::string_view line);
+
+// --- The ground station's side: test feeds and `svs weather --fisb` ---------
+
+// The regional (scale 1x, product 63) block that holds a point of the
+// northern hemisphere below 60 deg, with its geometry filled in; nullopt elsewhere.
+std::optional<NexradBlock> nexrad_block_at(double lat_deg, double lon_deg);
+// A block's FIS-B APDU (t-option 0: hours and minutes), its bins run-length
+// encoded (runs of up to 32 bins of one intensity).
+std::vector<std::uint8_t> nexrad_encode_apdu(const NexradBlock& block);
+// 432-byte uplink payloads from a ground station at (lat, lon): the APDUs
+// packed as information frames in order, as many uplinks as they need.
+std::vector<std::vector<std::uint8_t>> uat_encode_uplinks(double station_lat_deg, double station_lon_deg,
+                                                          std::span<const std::vector<std::uint8_t>> apdus);
+// dump978's text line for an uplink payload ("+hex;" and, when given, "t=SECONDS;").
+std::string dump978_format_line(std::span<const std::uint8_t> payload, std::optional<double> t_s = std::nullopt);
 
 }  // namespace svs::datalink
