@@ -154,7 +154,7 @@ void Ingest::flightgear(std::span<const std::uint8_t> bytes, TimePoint rx) {
   b.add(ValueId::kLatitude, f->lat_deg);
   b.add(ValueId::kLongitude, f->lon_deg);
   b.add(ValueId::kAltitudeMsl, f->alt_ft_msl);
-  b.add_height_above_ground(f->agl_ft);
+  if (!(f->agl_ft <= kFlightGearAglUnknownBelowFt)) b.add_height_above_ground(f->agl_ft);  // NaN stays an error
   b.add(ValueId::kPitch, f->pitch_deg);
   b.add(ValueId::kRoll, f->roll_deg);
   b.add(ValueId::kHeading, f->heading_true_deg);

@@ -279,7 +279,7 @@ void Simulator::emit(Stream& stream, double t, std::vector<Outgoing>& out) {
       d.lat_deg = s.position.lat_deg;
       d.lon_deg = s.position.lon_deg;
       d.alt_ft_msl = s.position.altitude_ft_msl;
-      d.agl_ft = s.radio_height_ft.value_or(0.0);
+      d.agl_ft = s.radio_height_ft.value_or(datalink::kFlightGearAglUnknownFt);  // no terrain under it: no radio height
       d.pitch_deg = s.pitch_deg;
       d.roll_deg = s.roll_deg;
       d.heading_true_deg = s.heading_deg;

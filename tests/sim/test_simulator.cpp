@@ -164,8 +164,9 @@ TEST(Simulator, EverythingItSendsDecodesCleanly) {
   EXPECT_EQ(c.messages[static_cast<std::size_t>(Protocol::kGdl90)], 20u + 20u + 100u);  // heartbeat, ownship, AHRS
 }
 
-// X-Plane DATA always has an AGL slot: with no terrain under the simulated
-// aircraft it carries X-Plane's "unused" marker (-999), so the display has no
+// X-Plane DATA and the FlightGear generic line always have an AGL field: with
+// no terrain under the simulated aircraft it carries X-Plane's "unused" marker
+// (-999) or the generic protocol's "not known" (-9999), so the display has no
 // radio height, not a valid 0 ft; with terrain it carries the true height.
 TEST(Simulator, XPlaneAglWithoutTerrainIsNoRadioHeight) {
   const Scenario sc = default_scenario();
@@ -175,6 +176,15 @@ TEST(Simulator, XPlaneAglWithoutTerrainIsNoRadioHeight) {
   rx.feed((*bare)->advance_to(5.0));
   EXPECT_EQ(rx.decode_errors(), 0u);
   EXPECT_EQ(rx.at(5.0)[ValueId::kRadioHeight].quality, Quality::kNeverReceived);
+  Scenario fg = sc;
+  fg.datalink.streams = {{Protocol::kFlightGear, StreamGroup::kAll, 30.0}};
+  auto fg_sim = Simulator::create(fg);
+  ASSERT_TRUE(fg_sim);
+  Receiver fg_rx(fg);
+  fg_rx.feed((*fg_sim)->advance_to(5.0));
+  EXPECT_EQ(fg_rx.decode_errors(), 0u);
+  EXPECT_EQ(fg_rx.at(5.0)[ValueId::kAltitudeMsl].quality, Quality::kValid);
+  EXPECT_EQ(fg_rx.at(5.0)[ValueId::kRadioHeight].quality, Quality::kNeverReceived);
 
   // Ground 300 m under where the aircraft is at 5 s (the flight does not depend
   // on the terrain): a radio height well inside the altimeter's range.

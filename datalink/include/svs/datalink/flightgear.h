@@ -21,6 +21,12 @@ inline constexpr std::size_t kFlightGearFieldCount = 15;
 // (a test compares this with the file).
 extern const std::array<std::string_view, kFlightGearFieldCount> kFlightGearFieldNames;
 
+// An AGL at or below this (feet) is "not known": FlightGear itself always knows
+// its height above the ground; the simulator without terrain under the aircraft
+// sends kFlightGearAglUnknownFt (as FGNetFDM marks its agl, flightgear_native.h).
+inline constexpr double kFlightGearAglUnknownBelowFt = -9000.0;
+inline constexpr double kFlightGearAglUnknownFt = -9999.0;
+
 struct FlightGearData {
   double lat_deg = 0, lon_deg = 0, alt_ft_msl = 0, agl_ft = 0;
   double pitch_deg = 0, roll_deg = 0, heading_true_deg = 0;
