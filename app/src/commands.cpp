@@ -81,12 +81,11 @@ Result<std::unique_ptr<DisplayView>> open_tool(const app::Config& cfg) {
 // Renders one complete frame and writes it to path; font null = no symbology.
 // A terrain gap found in the frame is annunciated by rendering it once more.
 Result<display::RenderStats> capture(display::Renderer& renderer, display::FrameView view,
-                                     const symbology::Font* font, symbology::Declutter declutter,
+                                     const symbology::Font* font, const SymbologyConfig& symbology,
                                      const std::string& path, bool below_terrain = false) {
   const display::Camera& camera = *view.camera;
   symbology::PfdState state = pose_pfd_state(camera.pose());
-  DisplayState display_state;
-  display_state.declutter = declutter;
+  DisplayState display_state = display_state_from(symbology);
   // One frame, no history: the unusual-attitude rule's entry thresholds alone.
   display_state.unusual_attitude = symbology::UnusualAttitudeDeclutter{}.update(true, state.pitch_deg.value, state.roll_deg.value);
   display_state.below_terrain = below_terrain;
@@ -143,7 +142,7 @@ int command_render(const app::Config& cfg) {
   if (placed.below_terrain) std::fprintf(stderr, "svs render: the pose is below the terrain: terrain removed\n");
   display::FrameView view = tool_view(camera, cfg.render, *weather);
   view.scene_scale = cfg.degrade.scale_max;  // no policy runs here: the fixed scale, as in svs replay
-  auto stats = capture(*tool.session.renderer, view, &tool.font, cfg.symbology.declutter, cfg.render_output,
+  auto stats = capture(*tool.session.renderer, view, &tool.font, cfg.symbology, cfg.render_output,
                        placed.below_terrain);
   if (!stats) return fail(stats.error());
   if (const int rc = fail_on_tile_failures(tool.scene, *stats, cfg.render_output); rc != 0) return rc;
@@ -171,7 +170,7 @@ int command_gallery(const app::Config& cfg, const std::string& out_dir) {
     const std::string path = (std::filesystem::path(out_dir) / (entry.name + ".png")).string();
     // The gallery shows the terrain methods alone, without symbology over them.
     const display::Camera camera = make_camera(tool.scene, entry_cfg);
-    auto stats = capture(*tool.session.renderer, tool_view(camera, entry.settings), nullptr, cfg.symbology.declutter, path);
+    auto stats = capture(*tool.session.renderer, tool_view(camera, entry.settings), nullptr, cfg.symbology, path);
     if (!stats) return fail(stats.error());
     if (const int rc = fail_on_tile_failures(tool.scene, *stats, path); rc != 0) return rc;
     std::printf("svs gallery: %-40s %s\n", path.c_str(), entry.description.c_str());
@@ -190,8 +189,7 @@ int command_gallery(const app::Config& cfg, const std::string& out_dir) {
     entry_cfg.camera = entry.pose;
     const std::string path = (std::filesystem::path(out_dir) / (entry.name + ".png")).string();
     const display::Camera camera = make_camera(tool.scene, entry_cfg);
-    auto stats = capture(*tool.session.renderer, tool_view(camera, entry.settings, *weather), nullptr,
-                         cfg.symbology.declutter, path);
+    auto stats = capture(*tool.session.renderer, tool_view(camera, entry.settings, *weather), nullptr, cfg.symbology, path);
     if (!stats) return fail(stats.error());
     if (const int rc = fail_on_tile_failures(tool.scene, *stats, path); rc != 0) return rc;
     std::printf("svs gallery: %-40s %s\n", path.c_str(), entry.description.c_str());

@@ -849,6 +849,8 @@ std::vector<ConfigField> make_fields() {
   f.push_back(number("symbology", "transition_altitude_ft", "", 0.0, 60000.0,
                      "at or above it the standard setting (1013.25 hPa, 29.92 inHg) reads STD",
                      [](auto& c) -> auto& { return c.symbology.transition_altitude_ft; }));
+  f.push_back(boolean("symbology", "heading_tape", "", "the heading tape at the top (the HSI below the attitude shows heading, track and course either way)",
+                      [](auto& c) -> auto& { return c.symbology.heading_tape; }));
   const auto speed = [&f](const char* key, const char* help, double symbology::SpeedScale::*member) {
     f.push_back(number("symbology", key, "", 0.0, 999.0, std::string(help) + ", knots IAS; 0 = not set",
                        [member](auto& c) -> auto& { return c.symbology.speeds.*member; }));

@@ -54,6 +54,17 @@ std::optional<display::AircraftPose> pose_from(const datalink::StateSnapshot& sn
                                snap.attitude.value.pitch_deg,    snap.attitude.value.roll_deg};
 }
 
+DisplayState display_state_from(const SymbologyConfig& symbology) {
+  DisplayState d;
+  d.declutter = symbology.declutter;
+  d.minimums_ft = symbology.minimums_ft;
+  d.baro_units = symbology.baro_units;
+  d.transition_altitude_ft = symbology.transition_altitude_ft;
+  d.speeds = symbology.speeds;
+  d.heading_tape = symbology.heading_tape;
+  return d;
+}
+
 void add_display_state(symbology::PfdState& s, const DisplayState& display) {
   s.declutter = display.unusual_attitude ? symbology::Declutter::kMinimal : display.declutter;
   s.declutter_auto = display.unusual_attitude;
@@ -62,6 +73,7 @@ void add_display_state(symbology::PfdState& s, const DisplayState& display) {
   s.baro_units = display.baro_units;
   s.transition_altitude_ft = display.transition_altitude_ft;
   s.speeds = display.speeds;
+  s.heading_tape = display.heading_tape;
   s.terrain_unavailable = display.coverage.gap || display.outside_terrain;
   if (display.coverage.gap) {
     s.terrain_gap_px =

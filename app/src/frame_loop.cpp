@@ -60,11 +60,7 @@ FrameLoop::FrameLoop(Scene& scene, const Config& cfg, display::Renderer& rendere
       health_(cfg.run.health),
       mesh_centre_(camera.eye_enu()) {
   assert(cfg.run.rate_hz > 0.0);
-  state_.declutter = cfg.symbology.declutter;
-  state_.minimums_ft = cfg.symbology.minimums_ft;
-  state_.baro_units = cfg.symbology.baro_units;
-  state_.transition_altitude_ft = cfg.symbology.transition_altitude_ft;
-  state_.speeds = cfg.symbology.speeds;
+  state_ = display_state_from(cfg.symbology);
 }
 
 display::FrameView FrameLoop::view(const symbology::Overlay* overlay, bool draw_terrain, bool profile,

@@ -246,7 +246,7 @@ void draw_attitude(Canvas& c, const PfdState& s, const PfdView& v, const PfdLayo
   const double half_diagonal = std::hypot(v.width_px, v.height_px) / 2.0;
   for (const Segment& seg : outside_boxes({conformal(v, l, pitch, roll, 0.0, -half_diagonal),
                                            conformal(v, l, pitch, roll, 0.0, half_diagonal)},
-                                          {l.speed_tape, l.altitude_tape, l.vs_scale, l.heading_tape})) {
+                                          {l.speed_tape, l.altitude_tape, l.vs_scale, s.heading_tape ? l.heading_tape : Box{}})) {
     c.line(kWhite, 2.0f * u, seg.a, seg.b);
   }
 
@@ -908,7 +908,9 @@ Overlay make_pfd_overlay(const PfdState& s, const PfdView& view, const Font& fon
   }
 
   const std::string hdg_flag = flag_for("HDG", s.heading_deg.validity);
-  instrument(c, "heading tape", l.heading_tape, s.heading_deg.good(), hdg_flag, [&] { draw_heading(c, s, l); });
+  if (s.heading_tape) {
+    instrument(c, "heading tape", l.heading_tape, s.heading_deg.good(), hdg_flag, [&] { draw_heading(c, s, l); });
+  }
   instrument(c, "HSI", l.hsi, s.heading_deg.good(), hdg_flag, [&] { draw_hsi(c, s, l); });
   instrument(c, "speed tape", l.speed_tape, s.ias_kt.good(), flag_for("IAS", s.ias_kt.validity), [&] { draw_speed(c, s, l); });
   instrument(c, "altitude tape", l.altitude_tape, s.altitude_ft.good(), flag_for("ALT", s.altitude_ft.validity),

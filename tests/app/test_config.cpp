@@ -261,6 +261,13 @@ TEST(Config, AirspeedBandsAndVSpeedsReachThePfdState) {
   EXPECT_DOUBLE_EQ(cfg.symbology.speeds.vno_kt, 129.0);
   ASSERT_EQ(cfg.symbology.speeds.bugs.size(), 3u);
   EXPECT_EQ(cfg.symbology.speeds.bugs[1], (symbology::SpeedBug{"Y", 74.0}));
+  EXPECT_TRUE(cfg.symbology.heading_tape);  // on by default
+  Config no_tape;
+  ASSERT_TRUE(load_config_text("[symbology]\nheading_tape = false\n", "hsi-only.toml", no_tape).ok());
+  DisplayState hsi_only;
+  hsi_only.heading_tape = no_tape.symbology.heading_tape;
+  datalink::StateStore empty;
+  EXPECT_FALSE(frame_inputs(empty.snapshot(Clock::now()), hsi_only).pfd.heading_tape);
   DisplayState display;
   display.speeds = cfg.symbology.speeds;
   datalink::StateStore store;

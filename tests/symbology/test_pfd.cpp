@@ -832,3 +832,23 @@ TEST(PfdLayoutCheck, NoTwoInstrumentsOverlapAtAnySizeOrDeclutterLevel) {
   }
   std::printf("layout check: %zu pairs of fixed elements of different instruments compared\n", checked);
 }
+
+// The top tape is optional ([symbology] heading_tape): without it nothing is
+// drawn or claimed there, the HSI still shows the heading, and a heading
+// failure still crosses the HSI.
+TEST(PfdHeadingTape, OptionalTheHsiCarriesTheHeadingWithoutIt) {
+  const PfdLayout l = pfd_layout(view());
+  PfdState s = level_flight();
+  EXPECT_GT(glyphs_in(make_pfd_overlay(s, view(), font()), l.heading_tape), 3u);
+  s.heading_tape = false;
+  const Overlay o = make_pfd_overlay(s, view(), font());
+  EXPECT_EQ(glyphs_in(o, l.heading_tape), 0u);
+  for (const Claim& c : o.claims) EXPECT_NE(c.owner, "heading tape");
+  EXPECT_GE(glyphs_in(o, l.hsi), 8u);  // N E S W 3 6 12 ...
+  for (const auto& g : o.groups)
+    for (const auto& seg : g.segments) EXPECT_FALSE(l.heading_tape.contains(seg.a) && l.heading_tape.contains(seg.b));
+  s.heading_deg.validity = Validity::kFailed;
+  const Overlay failed = make_pfd_overlay(s, view(), font());
+  EXPECT_TRUE(red_cross_over(failed, l.hsi));
+  EXPECT_EQ(glyphs_in(failed, l.heading_tape), 0u);
+}

@@ -77,6 +77,7 @@ struct SymbologyConfig {
   symbology::BaroUnits baro_units = symbology::BaroUnits::kHpa;
   double transition_altitude_ft = 18000.0;
   symbology::SpeedScale speeds;  // the airspeed tape's bands and V-speed bugs; none by default (no airframe known)
+  bool heading_tape = true;      // the heading tape at the top (the HSI shows heading either way)
 };
 
 // The live datalink of `svs run`: receive endpoints, as `svs monitor` takes them.

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "svs/app/config.h"
 #include "svs/datalink/state_store.h"
 #include "svs/display/camera.h"
 #include "svs/display/renderer.h"
@@ -35,7 +36,12 @@ struct DisplayState {
   symbology::BaroUnits baro_units = symbology::BaroUnits::kHpa;  // [symbology] baro_units
   double transition_altitude_ft = 18000.0;                        // [symbology] transition_altitude_ft
   symbology::SpeedScale speeds;                                   // [symbology] vs0_kt ... v_speeds
+  bool heading_tape = true;                                       // [symbology] heading_tape
 };
+
+// The pilot's [symbology] settings as every frame starts from them (svs run,
+// replay, bench and the one frame of svs render alike).
+DisplayState display_state_from(const SymbologyConfig& symbology);
 
 // The display's state over the aircraft's (TERRAIN UNAVAILABLE, DISPLAY, declutter).
 void add_display_state(symbology::PfdState& s, const DisplayState& display);

@@ -113,6 +113,9 @@ struct PfdState {
   // the overlay draws the blue-over-brown attitude background instead, so the
   // sky/ground cue never goes.
   bool terrain_removed = false;
+  // The ±30° heading tape at the top ([symbology] heading_tape): optional, the
+  // HSI below the attitude carries heading, track and course either way.
+  bool heading_tape = true;
   Declutter declutter = Declutter::kFull;  // the level shown (the unusual-attitude declutter's minimal while it holds)
   bool declutter_auto = false;             // the unusual-attitude declutter holds: DCLTR AUTO
 };
