@@ -131,10 +131,15 @@ class PfdRender : public ::testing::Test {
     shown.terrain_removed = !terrain;
     const Overlay overlay = make_pfd_overlay(shown, view, design_font_ ? *design_font_ : *font_);
     // The declutter level's 3D layers go as in the frame loop (display::decluttered).
-    auto stats = renderer_->render({.camera = &camera,
-                                    .settings = display::decluttered(display::RenderSettings{}, s.declutter),
-                                    .overlay = &overlay,
-                                    .draw_terrain = terrain});
+    return draw({.camera = &camera,
+                 .settings = display::decluttered(display::RenderSettings{}, s.declutter),
+                 .overlay = &overlay,
+                 .draw_terrain = terrain});
+  }
+
+  // One frame rendered, finished and read back.
+  display::Image draw(const display::FrameView& v) {
+    auto stats = renderer_->render(v);
     EXPECT_TRUE(stats.ok()) << (stats.ok() ? "" : stats.error().message);
     renderer_->finish();
     auto image = renderer_->read_frame();
@@ -597,17 +602,10 @@ TEST_F(PfdRender, EverySymbolClassKeepsThreeToOneContrastWithItsHalo) {
   display::Camera camera(*kauai->frame, nullptr);
   camera.set_viewport(kWidth, kHeight);
   camera.set_pose(final_pose());
-  const auto draw = [&](const Overlay* o, bool terrain) {
-    auto stats = renderer_->render({.camera = &camera, .overlay = o, .draw_terrain = terrain});
-    EXPECT_TRUE(stats.ok()) << (stats.ok() ? "" : stats.error().message);
-    renderer_->finish();
-    auto image = renderer_->read_frame();
-    EXPECT_TRUE(image.ok());
-    return image.ok() ? std::move(*image) : display::Image{};
-  };
+  const auto render_kauai = [&](const Overlay* o, bool terrain) { return draw({.camera = &camera, .overlay = o, .draw_terrain = terrain}); };
 
   // The measured extremes of a real frame (terrain, sea and sky, no symbology).
-  const display::Image scene = draw(nullptr, true);
+  const display::Image scene = render_kauai(nullptr, true);
   std::vector<std::pair<double, Rgba>> lum;
   for (int y = 0; y < scene.height; ++y)
     for (int x = 0; x < scene.width; ++x) {
@@ -630,7 +628,7 @@ TEST_F(PfdRender, EverySymbolClassKeepsThreeToOneContrastWithItsHalo) {
 
   const auto draw_over = [&](const Overlay& o, const Rgba& bg) {
     const Overlay framed = over_background(o, bg, kWidth, kHeight);
-    return draw(&framed, false);
+    return render_kauai(&framed, false);
   };
   const display::Image all_ink = draw_over(ink_of(pfd, std::nullopt), {0, 0, 0, 1});
   const auto no_ink = [&](int x, int y) { return at(all_ink, x, y)[0] < 10; };
